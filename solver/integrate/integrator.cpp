@@ -91,8 +91,10 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   const bool adaptive = tc.integrator == Integrator::rk2_adaptive;
   StepReport rep;
 
-  if (s.step % kReorderEvery == 0) reorder_along_curve(s);
-  model_.derivatives(s);
+  // Step 0 sorts and evaluates; later steps start from the evaluation that ended the step
+  // before (or, after a restart, evaluate the checkpointed state, which was sorted then).
+  if (s.step == 0) reorder_along_curve(s);
+  if (s.step == 0 || !s.derived_current) model_.derivatives(s);
   rep.choice = model_.time_step(s);
   if (adaptive && s.dt_next > 0.0) rep.choice.take(s.dt_next, StepLimit::adaptive, -1);
   if (s.step == 0 && tc.dt_initial > 0.0) rep.choice.take(tc.dt_initial, StepLimit::maximum, -1);
@@ -162,6 +164,11 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   ++s.step;
   model_.after_step(s);
   check_finite(s);
+  // End the step with the derived fields of its final positions (the next step's f(Y0)): the
+  // diagnostics then take the potential energy there, not at the predictor's positions.
+  if (s.step % kReorderEvery == 0) reorder_along_curve(s);
+  model_.derivatives(s);
+  s.derived_current = true;
   return rep;
 }
 

@@ -12,6 +12,10 @@ struct State {
   long step = 0;
   double dt_last = 0.0;  // the previous step's dt
   double dt_next = 0.0;  // rk2_adaptive: the step size its error control proposes (0: none yet)
+  // Not part of the state proper (never checkpointed): the derived fields (p, cs, rates,
+  // a_grav, phi, ...) belong to the current positions. The integrator sets it after the
+  // evaluation that ends each step, so diagnostics see the energies of the final positions.
+  bool derived_current = false;
 };
 
 }  // namespace isph

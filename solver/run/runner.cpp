@@ -25,6 +25,7 @@
 #include "run/signals.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/parse.hpp"
+#include "scene/settle.hpp"
 
 namespace isph {
 namespace fs = std::filesystem;
@@ -168,6 +169,14 @@ class Runner {
     write_text_atomic(opt_.out_dir / "scene.yaml", scene_.yaml_text);
     s_ = make_initial_state<D>(scene_, model_.field_groups());
     log_->line(std::to_string(s_.ps.n) + " particles");
+    if (scene_.settle) {
+      const double t0 = now_s();
+      const SettleReport st = settle_bodies<D>(scene_, s_);
+      log_->line("settled " + std::to_string(st.bodies) + " bodies for " + fmt("%.3g", scene_.settle->time) +
+                 " s (damping time " + fmt("%.3g", scene_.settle->damping_time) + " s): " + std::to_string(st.steps) +
+                 " steps in " + fmt("%.2f", now_s() - t0) + " s wall, largest speed left " + fmt("%.3g", st.max_speed) +
+                 " m/s, largest shift " + fmt("%.3g", st.max_shift) + " m");
+    }
     std::string passes;
     for (const auto& p : model_.pass_names()) passes += (passes.empty() ? "" : ", ") + p;
     log_->line("passes: " + passes);
@@ -294,7 +303,9 @@ class Runner {
     const double end = scene_.time.end;
     if (every <= 0.0) return end;
     const double k = std::floor(t / every * (1.0 + 1e-12)) + 1.0;
-    return std::min(k * every, end);
+    // An output time a round-off short of the end would leave a sliver of a step before it.
+    if (k * every >= end - 1e-9 * every) return end;
+    return k * every;
   }
 
   void loop() {

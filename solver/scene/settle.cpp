@@ -74,6 +74,7 @@ SettleReport settle_bodies(const Scene& scene, State<D>& s) {
       integ.step(sb, cfg.time);
       const double f = std::exp(-sb.dt_last / cfg.damping_time);
       for (auto& v : sb.ps.v) v *= f;
+      sb.derived_current = false;  // the damping changed v after the step's closing evaluation
     }
     model.equation_of_state(sb);
     const Vec<D> shift = c0 - centre_of_mass(sb.ps);

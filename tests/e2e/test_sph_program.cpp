@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -158,4 +159,34 @@ TEST(SphProgram, BadScenesExitTwoAndWriteNothing) {
   auto missing = sh(kSph + " run " + (d / "nope.yaml").string() + " --quiet");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("nope.yaml"), std::string::npos);
+}
+
+// An output time a round-off short of the end (5 x 0.011 = 0.05499999999999999 < 0.055) must
+// not leave a sliver of a step before the end: the last output is the end itself.
+TEST(SphProgram, OutputTimeJustShortOfTheEndLeavesNoSliverStep) {
+  const fs::path d = temp_dir("sliver");
+  std::string scene = kTinySod;
+  scene.replace(scene.find("end: 0.05"), 9, "end: 0.055");
+  scene.replace(scene.find("snapshot_every: 0.02"), 20, "snapshot_every: 0.011");
+  write(d / "tiny.yaml", scene);
+  ASSERT_EQ(sh(kSph + " run " + (d / "tiny.yaml").string() + " --out " + (d / "out").string() + " --quiet").status, 0);
+  std::ifstream in(d / "out" / "diagnostics.csv");
+  std::string line, last;
+  std::getline(in, line);  // header
+  double dt_smallest = 1.0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::string step, t, dt;
+    std::getline(cells, step, ',');
+    std::getline(cells, t, ',');
+    std::getline(cells, dt, ',');
+    if (std::stol(step) > 0) dt_smallest = std::min(dt_smallest, std::stod(dt));
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_GT(dt_smallest, 1e-6) << "a sliver step before the end";
+  // t = 0, four outputs at 0.011 ... 0.044, and the end (the fifth output time is the end).
+  EXPECT_TRUE(fs::exists(d / "out" / "snapshots" / "snap_0005.h5"));
+  EXPECT_FALSE(fs::exists(d / "out" / "snapshots" / "snap_0006.h5"));
 }

@@ -69,7 +69,6 @@ Drift orbit_drift(const std::string& method, double e, double h, int orbits) {
   const Totals t0 = compute_totals(s.ps);
   TimeIntegrator<3> integ(model);
   while (s.t < sc.time.end) integ.step(s, sc.time.end);
-  model.derivatives(s);  // phi at the final positions (the last evaluation saw the predictor's)
   const Totals t1 = compute_totals(s.ps);
   const double l0 = t0.angular_momentum[2], l1 = t1.angular_momentum[2];
   // Back at apocentre after whole periods.
@@ -230,4 +229,22 @@ TEST(GravityScene, CampaignScenesBuild) {
     EXPECT_NE(std::find(names.begin(), names.end(), "gravity"), names.end()) << f.path();
   }
   EXPECT_GE(found, 2);
+}
+
+// A step ends with the derived fields of its final positions: the potential the diagnostics
+// sum is the one a fresh evaluation of the same state gives, bitwise.
+TEST(GravityDynamics, AfterAStepThePotentialBelongsToTheFinalPositions) {
+  const Scene sc = parse_scene_text(isph::testing::fill(kOrbit, {{"METHOD", "direct"}, {"END", "10"}}), "orbit.yaml");
+  Model<3> model(sc);
+  State<3> s = two_body(model, 0.5, 0.01);
+  TimeIntegrator<3> integ(model);
+  for (int k = 0; k < 20; ++k) integ.step(s, sc.time.end);
+  ASSERT_TRUE(s.derived_current);
+  State<3> fresh = s;
+  model.derivatives(fresh);
+  for (std::size_t i = 0; i < s.ps.n; ++i) {
+    EXPECT_EQ(s.ps.phi[i], fresh.ps.phi[i]);
+    EXPECT_EQ(s.ps.dv[i], fresh.ps.dv[i]);
+  }
+  EXPECT_EQ(compute_totals(s.ps).e_pot, compute_totals(fresh.ps).e_pot);
 }
