@@ -190,3 +190,36 @@ TEST(SphProgram, OutputTimeJustShortOfTheEndLeavesNoSliverStep) {
   EXPECT_TRUE(fs::exists(d / "out" / "snapshots" / "snap_0005.h5"));
   EXPECT_FALSE(fs::exists(d / "out" / "snapshots" / "snap_0006.h5"));
 }
+
+// `settle` runs before t = 0 in `sph run`: the log reports it and the run starts from the
+// relaxed body (a disc compressed 2 % relaxes towards rho0 before the run begins).
+TEST(SphProgram, RunSettlesBodiesBeforeTheStart) {
+  const fs::path d = temp_dir("settle");
+  write(d / "disc.yaml", R"(scene: settle-run
+dimensions: 2
+time: {end: 1.0e-4}
+materials:
+  - {name: rock, eos: {type: murnaghan, rho0: 1000, K: 1.0e6, n: 4}}
+bodies:
+  - {name: a, material: rock, shape: {type: sphere, radius: 0.02}, spacing: 0.004, lattice: hcp,
+     state: {density: 1020}, velocity: [0.5, 0, 0]}
+settle: {time: 4.0e-3, damping_time: 4.0e-4}
+)");
+  auto r = sh(kSph + " run " + (d / "disc.yaml").string() + " --out " + (d / "out").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream lf(d / "out" / "log.txt");
+  std::stringstream log;
+  log << lf.rdbuf();
+  EXPECT_NE(log.str().find("settled 1 bodies"), std::string::npos) << log.str();
+  const std::string py =
+      "import h5py,sys\n"
+      "f=h5py.File(sys.argv[1],'r')\n"
+      "rho=f['rho'][:]; v=f['v'][:]\n"
+      "assert rho.mean()<1010, rho.mean()\n"
+      "assert abs(v[:,0].mean()-0.5)<1e-12, v[:,0].mean()\n"
+      "print('ok')\n";
+  if (sh("/usr/bin/python3 -c 'import h5py'").status != 0) GTEST_SKIP() << "python3-h5py not installed";
+  write(d / "check.py", py);
+  auto c = sh("/usr/bin/python3 " + (d / "check.py").string() + " " + (d / "out/snapshots/snap_0000.h5").string());
+  EXPECT_EQ(c.status, 0) << c.out;
+}
