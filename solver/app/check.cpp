@@ -10,6 +10,7 @@
 #include "integrate/model.hpp"
 #include "scene/impact.hpp"
 #include "scene/initial_state.hpp"
+#include "scene/preflight.hpp"
 
 namespace isph {
 namespace {
@@ -64,7 +65,10 @@ void print_impact(const Scene& sc) {
 template <int D>
 int check_dim(const Scene& sc) {
   Model<D> model(sc);
+  const MemoryEstimate mem = estimate_memory<D>(sc, model.field_groups());
+  check_memory(sc, mem);
   State<D> s = make_initial_state<D>(sc, model.field_groups());
+  check_initial_state<D>(sc, s);
   const std::size_t n = s.ps.n;
   model.derivatives(s);  // the first evaluation allocates the tree and lists: time the second
   const double t0 = omp_get_wtime();
@@ -82,6 +86,8 @@ int check_dim(const Scene& sc) {
   print_impact(sc);
   std::printf("memory estimate: %.1f MB (%.0f bytes per particle, %.1f neighbours per particle)\n", bytes / 1e6,
               n ? bytes / n : 0.0, nb);
+  std::printf("  before the run (with the integrator's copies): %.1f MB for %zu particles; limit %.1f MB (%s)\n",
+              mem.bytes / 1e6, mem.particles, mem.limit / 1e6, mem.limit > 0.0 ? mem.limit_source.c_str() : "off");
   std::printf("physics: strength %s, plasticity %s, damage %s, gravity %s, artificial_stress %s, xsph %s\n",
               on_off(sc.physics.strength), on_off(sc.physics.plasticity != Plasticity::none),
               on_off(sc.physics.damage != DamageModel::none), on_off(sc.physics.gravity != GravityMethod::none),

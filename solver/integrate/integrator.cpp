@@ -62,6 +62,15 @@ template <int D>
 void TimeIntegrator<D>::check_finite(State<D>& s) const {
   auto& ps = s.ps;
   for (std::size_t i = 0; i < ps.n; ++i)
+    if (!(ps.h[i] > 0.0) || !std::isfinite(ps.h[i]) || !std::isfinite(ps.rho[i])) {
+      std::ostringstream msg;
+      msg << "non-finite or non-positive value in field '" << (std::isfinite(ps.rho[i]) ? "h" : "rho")
+          << "' of particle id " << ps.id[i] << " (index " << i << ", body " << ps.body[i] << ", material "
+          << ps.material[i] << ") at step " << s.step << ", t = " << s.t << " s; rho = " << ps.rho[i]
+          << ", u = " << ps.u[i] << ", h = " << ps.h[i];
+      throw RunError(msg.str());
+    }
+  for (std::size_t i = 0; i < ps.n; ++i)
     if (ps.rho[i] <= 0.0) {
       std::ostringstream msg;
       msg << "density " << ps.rho[i] << " kg/m^3 is not positive at particle id " << ps.id[i] << " (index " << i

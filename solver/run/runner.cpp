@@ -19,12 +19,15 @@
 #include "io/checkpoint.hpp"
 #include "io/diagnostics.hpp"
 #include "io/snapshot.hpp"
+#include "kernels/kernel.hpp"
 #include "isph_version.hpp"
+#include "run/guards.hpp"
 #include "run/run_dir.hpp"
 #include "run/run_log.hpp"
 #include "run/signals.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/parse.hpp"
+#include "scene/preflight.hpp"
 #include "scene/settle.hpp"
 
 namespace isph {
@@ -94,12 +97,26 @@ Totals get_totals(const CheckpointRun& run) {
 template <int D>
 class Runner {
  public:
-  Runner(const Scene& scene, const RunOptions& opt) : scene_(scene), opt_(opt), model_(scene), integ_(model_) {}
+  Runner(const Scene& scene, const RunOptions& opt)
+      : scene_(scene), opt_(opt), model_(scene), integ_(model_), inject_(nan_injection_from_env()) {
+    // Neighbour bounds: the scene's, or from the kernel's expected count in the bulk.
+    const double r = kernel_support(scene.sph.kernel) * scene.sph.eta;
+    const double expected = D == 1 ? 2.0 * r : D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+    nb_min_ = scene.sph.neighbours_min > 0 ? scene.sph.neighbours_min : std::max(1L, std::lround(0.1 * expected));
+    nb_max_ = scene.sph.neighbours_max > 0 ? scene.sph.neighbours_max : std::lround(5.0 * expected);
+  }
 
   RunOutcome run(bool resume) {
     RunOutcome out;
     wall0_ = now_s();
-    if (!resume) make_dirs();
+    if (!resume) {
+      // Bad input found here (memory, the initial state) is refused before anything is written.
+      check_memory(scene_, estimate_memory<D>(scene_, model_.field_groups()));
+      s_ = make_initial_state<D>(scene_, model_.field_groups());
+      check_initial_state<D>(scene_, s_);
+      initial_built_ = true;
+      make_dirs();
+    }
     // One process per run folder; a second one fails here and touches nothing.
     RunDirLock lock = RunDirLock::acquire(opt_.out_dir);
     // Choosing the checkpoint reads only: a refusal (InputError) leaves the folder as it was.
@@ -167,7 +184,7 @@ class Runner {
                  "-D, " + std::to_string(omp_get_max_threads()) + " threads");
     }
     write_text_atomic(opt_.out_dir / "scene.yaml", scene_.yaml_text);
-    s_ = make_initial_state<D>(scene_, model_.field_groups());
+    if (!initial_built_) s_ = make_initial_state<D>(scene_, model_.field_groups());
     log_->line(std::to_string(s_.ps.n) + " particles");
     if (scene_.settle) {
       const double t0 = now_s();
@@ -267,6 +284,10 @@ class Runner {
     wall_offset_ = run.number("wall_s");
     last_snapshot_ = run.string("last_snapshot");
     already_complete_ = run.number("complete") != 0.0;
+    crawl_.dt_first = run.number("crawl.dt_first");
+    crawl_.stuck = static_cast<long>(run.number("crawl.stuck"));
+    census_out_ = static_cast<long>(run.number("census.out"));
+    neighbour_warnings_ = static_cast<long>(run.number("census.warnings"));
     last_ckpt_step_ = s_.step;
     last_ckpt_name_ = sel.file.path.filename().string();
     resumed_from_ = last_ckpt_name_;
@@ -316,6 +337,16 @@ class Runner {
       const StepReport rep = integ_.step(s_, next_snapshot_);
       dt_min_ = std::min(dt_min_, rep.choice.dt);
       rejected_ += rep.rejected;
+      if (inject_ && s_.step == inject_->step) {
+        if (!inject_nan(s_, *inject_))
+          throw RunError("ISPH_INJECT_NAN: no field '" + inject_->field + "' or no particle id " +
+                         std::to_string(inject_->id));
+        log_->line("test hook: injected NaN into field '" + inject_->field + "' of particle id " +
+                   std::to_string(inject_->id) + " after step " + std::to_string(s_.step));
+        integ_.check_finite(s_);
+      }
+      crawl_.after_step(scene_.time, rep.choice, s_.step, s_.t);
+      if (s_.step % scene_.sph.neighbours_check_every == 0) census();
       const bool at_output = s_.t >= next_snapshot_;
       if (at_output || s_.step % scene_.output.diagnostics_every == 0) write_diagnostics(rep.choice.limit);
       bool snapshot = false;
@@ -367,6 +398,19 @@ class Runner {
     write_checkpoint_now("end");
   }
 
+  // Logs the particles outside the neighbour bounds when their number changes.
+  void census() {
+    const NeighbourCensus c = neighbour_census(s_, nb_min_, nb_max_);
+    const long out = c.below + c.above;
+    if (out == census_out_) return;
+    census_out_ = out;
+    log_->line("neighbours at step " + std::to_string(s_.step) + ": " + std::to_string(c.below) + " particles below " +
+               std::to_string(nb_min_) + ", " + std::to_string(c.above) + " above " + std::to_string(nb_max_) +
+               " (fewest " + std::to_string(c.fewest) + ", most " + std::to_string(c.most) +
+               "; bounds sph.neighbours.min/max)" + (out ? "" : ": all within bounds again"));
+    if (out > 0) ++neighbour_warnings_;
+  }
+
   // A snapshot-time checkpoint costs about what the snapshot costs; write one when the last
   // took under 5 % of the wall time since it.
   bool checkpoint_is_cheap() const { return last_ckpt_cost_ <= 0.05 * (now_s() - last_ckpt_wall_); }
@@ -384,6 +428,10 @@ class Runner {
     run.numbers["rejected_steps"] = static_cast<double>(rejected_);
     run.numbers["wall_s"] = wall();
     run.numbers["complete"] = complete_ ? 1.0 : 0.0;
+    run.numbers["crawl.dt_first"] = crawl_.dt_first;
+    run.numbers["crawl.stuck"] = static_cast<double>(crawl_.stuck);
+    run.numbers["census.out"] = static_cast<double>(census_out_);
+    run.numbers["census.warnings"] = static_cast<double>(neighbour_warnings_);
     run.strings["last_snapshot"] = last_snapshot_;
     CheckpointInfo info;
     try {
@@ -471,6 +519,7 @@ class Runner {
     j["momentum_error"] = err.momentum;
     j["angular_momentum_error"] = err.angular_momentum;
     j["mean_neighbours"] = mean_neighbours();
+    j["neighbour_warnings"] = neighbour_warnings_;
     j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbours().bytes()) / s_.ps.n : 0.0;
     if (scene_.reference && out.state == "done") {
       model_.equation_of_state(s_);
@@ -513,6 +562,11 @@ class Runner {
   double last_ckpt_wall_ = 0.0;
   double last_ckpt_cost_ = 0.0;
   std::string last_ckpt_name_, resumed_from_;
+  std::optional<NaNInjection> inject_;
+  CrawlGuard crawl_;
+  long nb_min_ = 0, nb_max_ = 0;
+  long census_out_ = 0, neighbour_warnings_ = 0;
+  bool initial_built_ = false;     // s_ holds the checked initial state of a fresh run
   bool complete_ = false;          // the end is reached (the final checkpoint says so)
   bool already_complete_ = false;  // resumed from such a checkpoint
 };

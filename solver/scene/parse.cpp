@@ -103,6 +103,14 @@ void read_sph(YamlReader r, SphConfig& s) {
   a.get("eps", s.artificial_stress_eps, non_negative);
   a.get("n", s.artificial_stress_n, positive);
   a.done();
+  YamlReader nb = r.section("neighbours");
+  nb.get("min", s.neighbours_min, non_negative);
+  nb.get("max", s.neighbours_max, non_negative);
+  nb.get("check_every", s.neighbours_check_every, at_least(1));
+  nb.done();
+  if (s.neighbours_max > 0 && s.neighbours_min > s.neighbours_max)
+    nb.fail("min", "expected min <= max (" + std::to_string(s.neighbours_max) + "), got " +
+                       std::to_string(s.neighbours_min));
   r.done();
 }
 
@@ -123,6 +131,8 @@ void read_time(YamlReader r, TimeConfig& t) {
   r.get("force_factor", t.force_factor, positive);
   r.get("damage_step", t.damage_step, positive);
   r.get("max_steps", t.max_steps, non_negative);
+  r.get("dt_min_fraction", t.dt_min_fraction, in_left_open(0.0, 1.0));
+  r.get("dt_stuck_steps", t.dt_stuck_steps, non_negative);
   r.done();
   if (t.dt_max > 0.0 && t.dt_min > t.dt_max)
     r.fail("dt_min", "expected dt_min <= dt_max (" + fmt(t.dt_max) + "), got " + fmt(t.dt_min));

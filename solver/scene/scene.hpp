@@ -38,6 +38,9 @@ struct SphConfig {
   double xsph = 0.0;
   double artificial_stress_eps = 0.3;  // Monaghan 2000
   double artificial_stress_n = 4.0;
+  // Neighbour census (guard rail): bounds on the neighbour count, 0 = from the kernel's
+  // expected count (min a tenth of it, max five times), checked every check_every steps.
+  long neighbours_min = 0, neighbours_max = 0, neighbours_check_every = 100;
 };
 
 struct GravityConfig {
@@ -56,6 +59,8 @@ struct TimeConfig {
   double force_factor = 0.25;   // dt <= force_factor * sqrt(h/|a|)
   double damage_step = 0.1;     // max change of D^(1/3) per step
   long max_steps = 0;           // 0: unbounded
+  double dt_min_fraction = 1e-6; // crawl guard: a step below this fraction of the first step ...
+  long dt_stuck_steps = 1000;    // ... for this many steps in a row stops the run (0: off)
 };
 
 struct OutputConfig {

@@ -1,0 +1,149 @@
+#include "scene/preflight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "kernels/kernel.hpp"
+#include "scene/lattice.hpp"
+#include "scene/shapes.hpp"
+#include "tree/neighbours.hpp"
+#include "tree/octree.hpp"
+
+namespace isph {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+template <int D>
+std::string pos(const Vec<D>& x) {
+  std::string s = "[";
+  for (int k = 0; k < D; ++k) s += (k ? ", " : "") + num(x[k]);
+  return s + "]";
+}
+
+// Particles of a body from its shape's volume (no lattice is built: a scene too large for
+// the machine must be refused without trying).
+double estimated_particles(const BodyConfig& b, int d) {
+  if (b.particles > 0) return static_cast<double>(b.particles);
+  return shape_volume(b.shape, d) / lattice_cell_volume(b.lattice, b.spacing, d);
+}
+
+double mem_total_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key, unit;
+  double kb = 0.0;
+  while (in >> key >> kb >> unit)
+    if (key == "MemTotal:") return kb * 1024.0;
+  return 0.0;
+}
+
+}  // namespace
+
+template <int D>
+MemoryEstimate estimate_memory(const Scene& scene, const FieldGroups& groups) {
+  MemoryEstimate est;
+  double n = 0.0;
+  for (const BodyConfig& b : scene.bodies) n += estimated_particles(b, scene.dimensions);
+  est.particles = static_cast<std::size_t>(n);
+  // Fields of one particle, as the registry allocates them.
+  ParticleSet<D> one;
+  one.allocate(1, groups);
+  double per = static_cast<double>(one.bytes());
+  // The integrator's copies of the integrated fields (y0 and f0; a third for rk2_adaptive).
+  double integrated = 2 * D + 1 + (scene.sph.density == DensityMethod::continuity ? 1 : 0);
+  if (groups.strength) integrated += D * D;
+  if (groups.damage) integrated += 1;
+  per += (scene.time.integrator == Integrator::rk2_adaptive ? 3.0 : 2.0) * 8.0 * integrated;
+  // Neighbour list: the kernel's expected count within its support (eta spacings per h).
+  const double r = kernel_support(scene.sph.kernel) * scene.sph.eta;
+  const double nb = D == 1 ? 2.0 * r : D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+  per += 4.0 * nb + 8.0;
+  // Flaws: ln N thresholds per brittle particle.
+  if (groups.damage) per += 8.0 * std::log(std::max(n, 2.0)) + 8.0;
+  // The octree, about one node (bounds, moments) per 4 particles.
+  per += 40.0;
+  est.bytes_per_particle = per;
+  est.bytes = per * n;
+  if (const char* env = std::getenv("ISPH_MEMORY_LIMIT_BYTES"); env && *env) {
+    est.limit = std::strtod(env, nullptr);
+    est.limit_source = "ISPH_MEMORY_LIMIT_BYTES";
+  } else {
+    est.limit = 0.9 * mem_total_bytes();
+    est.limit_source = "90 % of this machine's memory";
+  }
+  return est;
+}
+
+void check_memory(const Scene& scene, const MemoryEstimate& est) {
+  if (est.limit <= 0.0 || est.bytes <= est.limit) return;
+  throw InputError(scene.source_file + ": bodies: the scene needs about " + num(est.bytes / 1e9) + " GB (" +
+                   num(static_cast<double>(est.particles)) + " particles at " + num(est.bytes_per_particle) +
+                   " bytes each), more than the limit of " + num(est.limit / 1e9) + " GB (" + est.limit_source +
+                   "); use a larger spacing or fewer particles, or set ISPH_MEMORY_LIMIT_BYTES (0: no limit)");
+}
+
+template <int D>
+void check_initial_state(const Scene& scene, const State<D>& s) {
+  const auto& ps = s.ps;
+  const std::string& file = scene.source_file;
+  auto body_name = [&](std::size_t i) { return scene.bodies[ps.body[i]].name; };
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    const char* bad = nullptr;
+    double value = 0.0;
+    if (!(ps.m[i] > 0.0) || !std::isfinite(ps.m[i])) bad = "mass", value = ps.m[i];
+    else if (!(ps.rho[i] > 0.0) || !std::isfinite(ps.rho[i])) bad = "density", value = ps.rho[i];
+    else if (!(ps.h[i] > 0.0) || !std::isfinite(ps.h[i])) bad = "smoothing length", value = ps.h[i];
+    else if (!std::isfinite(ps.u[i]) || !ps.x[i].allFinite() || !ps.v[i].allFinite())
+      bad = "position, velocity or specific energy", value = ps.u[i];
+    if (bad)
+      throw InputError(file + ": bodies." + body_name(i) + ": particle id " + std::to_string(ps.id[i]) + " at " +
+                       pos<D>(ps.x[i]) + " has " + bad + " " + num(value) +
+                       ": expected a positive, finite value (check the body's state, shape and material)");
+  }
+  if (ps.n < 2) return;
+  // Lattice spacing of each body, for the distance thresholds.
+  std::vector<double> spacing;
+  for (const BodyConfig& b : scene.bodies) spacing.push_back(body_spacing(b, scene.dimensions));
+  Octree<D> tree;
+  tree.build(ps.x, ps.h);
+  NeighbourList nl;
+  // support 1: pairs closer than max(h_i, h_j) >= the spacing, which covers both thresholds.
+  find_neighbours(tree, ps.x, ps.h, 1.0, Periodicity<D>::open(), nl);
+  for (std::size_t i = 0; i < ps.n; ++i)
+    for (std::uint64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::size_t j = nl.index[k];
+      if (j <= i) continue;
+      const int bi = ps.body[i], bj = ps.body[j];
+      const double r = (ps.x[i] - ps.x[j]).norm();
+      const double dmin = std::min(spacing[bi], spacing[bj]);
+      const std::string who = "particles id " + std::to_string(ps.id[i]) + " (body " + body_name(i) + ") and id " +
+                              std::to_string(ps.id[j]) + " (body " + body_name(j) + ")";
+      if (r < 1e-6 * dmin)
+        throw InputError(file + ": bodies: " + who + " coincide at " + pos<D>(ps.x[i]) + " (" + num(r) +
+                         " m apart, spacing " + num(dmin) + " m): expected distinct positions");
+      const bool fixed_pair = scene.bodies[bi].fixed || scene.bodies[bj].fixed;
+      if (bi != bj && !fixed_pair && r < 0.5 * dmin)
+        throw InputError(file + ": bodies." + body_name(i) + ", bodies." + body_name(j) + ": the bodies overlap: " +
+                         who + " are " + num(r) + " m apart at " + pos<D>(ps.x[i]) +
+                         ", less than half the smaller spacing " + num(dmin) +
+                         " m; move them apart (position, or impact.gap)");
+    }
+}
+
+template MemoryEstimate estimate_memory<1>(const Scene&, const FieldGroups&);
+template MemoryEstimate estimate_memory<2>(const Scene&, const FieldGroups&);
+template MemoryEstimate estimate_memory<3>(const Scene&, const FieldGroups&);
+template void check_initial_state<1>(const Scene&, const State<1>&);
+template void check_initial_state<2>(const Scene&, const State<2>&);
+template void check_initial_state<3>(const Scene&, const State<3>&);
+
+}  // namespace isph
