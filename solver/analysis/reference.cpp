@@ -5,6 +5,7 @@
 #include "analysis/norms.hpp"
 #include "analysis/riemann.hpp"
 #include "core/error.hpp"
+#include "physics/sedov.hpp"
 
 namespace isph {
 namespace {
@@ -12,34 +13,14 @@ namespace {
 // Exact Riemann solution along x, with the interface at x0. In a domain periodic along x the
 // tube holds two interfaces, x0 and x0 + L/2, the second the mirror image of the first.
 template <int D>
-ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
-  const auto& rc = *scene.reference;
-  const GasState left{rc.left.rho, rc.left.v, rc.left.p};
-  const GasState right{rc.right.rho, rc.right.v, rc.right.p};
-  const RiemannSolution sol = solve_riemann(left, right, rc.gamma);
-  double L = 0.0;
-  if (scene.domain && scene.domain->periodic[0]) L = scene.domain->max[0] - scene.domain->min[0];
-  auto sample = [&](double d) {
-    if (t <= 0.0) return d < 0.0 ? left : right;
-    return sol.sample(d / t);
-  };
+ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, double t);
+
+// Norms of rho, v_x and p against an exact state per particle.
+template <int D, class Exact>
+ReferenceErrors profile_errors(const std::string& type, const ParticleSet<D>& ps, Exact exact) {
   std::vector<double> rho(ps.n), v(ps.n), p(ps.n), rho_x(ps.n), v_x(ps.n), p_x(ps.n), w(ps.n);
   for (std::size_t i = 0; i < ps.n; ++i) {
-    double d = ps.x[i][0] - rc.interface;
-    GasState ex;
-    if (L > 0.0) {
-      d -= L * std::nearbyint(d / L);
-      if (std::abs(d) <= 0.25 * L) {
-        ex = sample(d);
-      } else {
-        double d2 = ps.x[i][0] - (rc.interface + 0.5 * L);
-        d2 -= L * std::nearbyint(d2 / L);
-        ex = sample(-d2);
-        ex.u = -ex.u;
-      }
-    } else {
-      ex = sample(d);
-    }
+    const GasState ex = exact(i);
     rho[i] = ps.rho[i];
     v[i] = ps.v[i][0];
     p[i] = ps.p[i];
@@ -49,7 +30,7 @@ ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, dou
     w[i] = ps.m[i] / ps.rho[i];
   }
   ReferenceErrors r;
-  r.type = rc.type;
+  r.type = type;
   auto put = [&](const char* name, const std::vector<double>& a, const std::vector<double>& b) {
     const ErrorNorms e = error_norms(a, b, w);
     r.values[std::string(name) + "_l1"] = e.l1;
@@ -63,6 +44,93 @@ ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, dou
   return r;
 }
 
+template <int D>
+ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
+  const auto& rc = *scene.reference;
+  const GasState left{rc.left.rho, rc.left.v, rc.left.p};
+  const GasState right{rc.right.rho, rc.right.v, rc.right.p};
+  const RiemannSolution sol = solve_riemann(left, right, rc.gamma);
+  double L = 0.0;
+  if (scene.domain && scene.domain->periodic[0]) L = scene.domain->max[0] - scene.domain->min[0];
+  auto sample = [&](double d) {
+    if (t <= 0.0) return d < 0.0 ? left : right;
+    return sol.sample(d / t);
+  };
+  return profile_errors<D>(rc.type, ps, [&](std::size_t i) {
+    double d = ps.x[i][0] - rc.interface;
+    if (L <= 0.0) return sample(d);
+    d -= L * std::nearbyint(d / L);
+    if (std::abs(d) <= 0.25 * L) return sample(d);
+    double d2 = ps.x[i][0] - (rc.interface + 0.5 * L);
+    d2 -= L * std::nearbyint(d2 / L);
+    GasState ex = sample(-d2);
+    ex.u = -ex.u;
+    return ex;
+  });
+}
+
+// Planar Noh problem: two cold streams of density rho0 meet at speed v0 each at the plane
+// x = x0; a shock of speed (gamma - 1)/2 v0 runs back into each, behind it rho0 (gamma + 1) /
+// (gamma - 1) at rest and p = rho0 v0^2 (gamma + 1)/2 (Noh 1987, JCP 72, 78).
+template <int D>
+ReferenceErrors noh_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
+  const auto& rc = *scene.reference;
+  const double g = rc.gamma, us = 0.5 * (g - 1.0) * rc.v;
+  const GasState shocked{rc.rho * (g + 1.0) / (g - 1.0), 0.0, 0.5 * rc.rho * rc.v * rc.v * (g + 1.0)};
+  return profile_errors<D>(rc.type, ps, [&](std::size_t i) {
+    const double d = ps.x[i][0] - rc.interface;
+    if (std::abs(d) < us * t) return shocked;
+    return GasState{rc.rho, d < 0.0 ? rc.v : -rc.v, 0.0};
+  });
+}
+
+// Sedov-Taylor blast: the shock radius measured as the radius of the density peak (the
+// densest shell of radial bins one mean smoothing length wide, refined by a parabola through
+// its neighbours), against xi0 (E t^2/rho0)^(1/(d+2)); the peak density against the
+// strong-shock jump rho0 (gamma + 1)/(gamma - 1), which SPH smooths over ~2h and so reaches
+// only at high resolution.
+template <int D>
+ReferenceErrors sedov_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
+  const auto& rc = *scene.reference;
+  ReferenceErrors r;
+  r.type = rc.type;
+  const double R = sedov_radius(D, rc.gamma, rc.energy, rc.rho, t);
+  double hsum = 0.0, rmax = 0.0;
+  std::vector<double> rad(ps.n);
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    Vec<D> c;
+    for (int k = 0; k < D; ++k) c[k] = rc.centre[k];
+    rad[i] = (ps.x[i] - c).norm();
+    rmax = std::max(rmax, rad[i]);
+    hsum += ps.h[i];
+  }
+  const double bin = ps.n ? hsum / ps.n : 1.0;
+  const std::size_t nb = static_cast<std::size_t>(rmax / bin) + 1;
+  std::vector<double> mass(nb, 0.0), vol(nb, 0.0);
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>(rad[i] / bin));
+    mass[b] += ps.m[i];
+    vol[b] += ps.m[i] / ps.rho[i];
+  }
+  std::size_t best = 0;
+  auto dens = [&](std::size_t b) { return vol[b] > 0.0 ? mass[b] / vol[b] : 0.0; };
+  for (std::size_t b = 1; b < nb; ++b)
+    if (dens(b) > dens(best)) best = b;
+  double r_peak = (best + 0.5) * bin;
+  if (best > 0 && best + 1 < nb) {
+    const double a = dens(best - 1), c = dens(best), e = dens(best + 1);
+    const double den = a - 2.0 * c + e;
+    if (den < 0.0) r_peak += 0.5 * bin * (a - e) / den;
+  }
+  const double jump = rc.rho * (rc.gamma + 1.0) / (rc.gamma - 1.0);
+  r.values["shock_radius"] = r_peak;
+  r.values["shock_radius_exact"] = R;
+  r.values["shock_radius_error"] = R > 0.0 ? std::abs(r_peak - R) / R : 0.0;
+  r.values["peak_density_ratio"] = dens(best) / jump;
+  r.values["error_l1"] = r.values["shock_radius_error"];
+  return r;
+}
+
 }  // namespace
 
 template <int D>
@@ -70,6 +138,8 @@ ReferenceErrors evaluate_reference(const Scene& scene, const ParticleSet<D>& ps,
   if (!scene.reference) return {};
   const std::string& type = scene.reference->type;
   if (type == "sod" || type == "riemann") return riemann_errors(scene, ps, t);
+  if (type == "noh") return noh_errors(scene, ps, t);
+  if (type == "sedov") return sedov_errors(scene, ps, t);
   throw InputError(scene.source_file + ": reference.type: unknown reference '" + type + "'");
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "physics/sedov.hpp"
 #include "scene/impact.hpp"
 #include "scene/material_library.hpp"
 #include "scene/yaml_reader.hpp"
@@ -447,7 +448,7 @@ void read_riemann_state(YamlReader r, RiemannState& s) {
 ReferenceConfig read_reference(YamlReader r) {
   ReferenceConfig ref;
   if (!r.has("type")) r.fail_missing("type");
-  r.get_choice("type", ref.type, {"sod", "riemann", "sedov"});
+  r.get_choice("type", ref.type, {"sod", "riemann", "noh", "sedov"});
   if (ref.type == "sod") {
     r.get("interface", ref.interface);
   } else if (ref.type == "riemann") {
@@ -455,6 +456,21 @@ ReferenceConfig read_reference(YamlReader r) {
     read_riemann_state(r.section("right", true), ref.right);
     r.get("gamma", ref.gamma, greater_than(1.0));
     r.get("interface", ref.interface);
+  } else if (ref.type == "noh") {
+    ref.gamma = 5.0 / 3.0;
+    r.get("gamma", ref.gamma, greater_than(1.0));
+    r.get("rho", ref.rho, positive);
+    r.get("v", ref.v, positive);
+    r.get("interface", ref.interface);
+  } else if (ref.type == "sedov") {
+    r.get("gamma", ref.gamma, greater_than(1.0));
+    r.get("rho", ref.rho, positive);
+    r.require("energy", ref.energy, positive);
+    r.get("centre", ref.centre);
+    const int d = r.dimensions();
+    if (!sedov_constant_known(d, ref.gamma))
+      r.fail("gamma", "the Sedov constant xi0 is tabulated for gamma 1.4 and 5/3 in 3-D and 1.4 in 2-D, got gamma " +
+                          fmt(ref.gamma) + " in " + std::to_string(d) + "-D");
   }
   r.done();
   return ref;

@@ -156,10 +156,14 @@ struct RiemannState {
 };
 
 struct ReferenceConfig {
-  std::string type;              // "sod", "riemann", ...
+  std::string type;              // sod | riemann | noh | sedov
   RiemannState left{1.0, 1.0, 0.0}, right{0.125, 0.1, 0.0};
   double gamma = 1.4;
-  double interface = 0.5;        // x of the interface
+  double interface = 0.5;        // x of the interface (sod, riemann), of the collision plane (noh)
+  double rho = 1.0;              // noh, sedov: the undisturbed density
+  double v = 1.0;                // noh: the speed of each stream towards the plane
+  double energy = 1.0;           // sedov: the blast energy (J; per unit length in 2-D)
+  std::array<double, 3> centre{};  // sedov: the blast centre
 };
 
 struct DomainConfig {
