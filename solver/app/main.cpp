@@ -1,4 +1,4 @@
-// The `sph` program: run, resume, check (and, as it lands, fragments). Exit status:
+// The `sph` program: run, resume, check, fragments. Exit status:
 // 0 done, 1 failed run, 2 bad input, 128 + signal when interrupted.
 #include <hdf5.h>
 
@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/check.hpp"
+#include "app/fragments_cmd.hpp"
 #include "core/error.hpp"
 #include "isph_version.hpp"
 #include "run/runner.hpp"
@@ -59,6 +60,21 @@ int sph_main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a scene and print what it would run");
   check->add_option("scene", scene_file, "scene file (YAML)")->required();
 
+  FragmentsOptions frag;
+  double frag_linking = 0.0, frag_damage = 0.0;
+  long frag_min = 0;
+  std::string frag_gravity;
+  auto* fragments = app.add_subcommand("fragments", "fragment table of one snapshot, CSV on stdout");
+  fragments->add_option("snapshot", frag.snapshot, "snapshot file (HDF5 with at least x, v, m, h)")->required();
+  auto* o_link = fragments->add_option("--linking", frag_linking, "linking length in units of mean(h_i, h_j)")
+                     ->check(CLI::PositiveNumber);
+  auto* o_min = fragments->add_option("--min-particles", frag_min, "smallest group listed")->check(CLI::Range(1L, 1L << 62));
+  auto* o_dmg = fragments->add_option("--damage-below", frag_damage, "particles link only with damage below this")
+                    ->check(CLI::PositiveNumber);
+  auto* o_grav = fragments->add_option("--gravity-bound", frag_gravity, "merge bound fragments into the largest")
+                     ->check(CLI::IsMember({"auto", "true", "false"}));
+  fragments->add_flag("--outcome", frag.outcome, "print the collision figures of result.json (JSON) instead");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +86,13 @@ int sph_main(int argc, char** argv) {
     if (*check) {
       const Scene scene = parse_scene_file(scene_file);
       return check_scene(scene);
+    }
+    if (*fragments) {
+      if (o_link->count()) frag.linking = frag_linking;
+      if (o_min->count()) frag.min_particles = frag_min;
+      if (o_dmg->count()) frag.damage_below = frag_damage;
+      if (o_grav->count()) frag.gravity_bound = frag_gravity;
+      return fragments_command(frag);
     }
     if (*run) {
       const Scene scene = parse_scene_file(scene_file);

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "analysis/conservation.hpp"
+#include "analysis/fragments.hpp"
+#include "analysis/outcome.hpp"
 #include "analysis/reference.hpp"
 #include "core/error.hpp"
 #include "integrate/integrator.hpp"
@@ -162,6 +164,8 @@ class Runner {
         if (fs::remove(c.path, ec)) ++removed;
       }
       if (removed > 0) log_->line("removed " + std::to_string(removed) + " checkpoints of an earlier run");
+      std::error_code ec;
+      fs::remove(opt_.out_dir / "fragments.csv", ec);  // an earlier run's; this one writes its own at the end
       log_->line("ImpactSPH " + std::string(kCodeVersion) + ": scene '" + scene_.name + "', " + std::to_string(D) +
                  "-D, " + std::to_string(omp_get_max_threads()) + " threads");
     }
@@ -268,7 +272,7 @@ class Runner {
     diag_.open(opt_.out_dir / "diagnostics.csv", s_.step);
     if (already_complete_) {
       log_->line("the run is already complete");
-      if (!result_done()) {
+      if (!result_done() || !fs::exists(opt_.out_dir / "fragments.csv")) {
         model_.derivatives(s_);
         write_result(RunOutcome{kExitOk, "done", ""});
       }
@@ -461,6 +465,7 @@ class Runner {
     j["angular_momentum_error"] = err.angular_momentum;
     j["mean_neighbours"] = mean_neighbours();
     j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbours().bytes()) / s_.ps.n : 0.0;
+    if (out.state == "done") put_fragments(j);
     if (scene_.reference && out.state == "done") {
       model_.equation_of_state(s_);
       const auto ref = evaluate_reference<D>(scene_, s_.ps, s_.t);
@@ -472,6 +477,16 @@ class Runner {
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;
     write_text_atomic(opt_.out_dir / "result.json", j.dump(2) + "\n");
+  }
+
+  // DIR/fragments.csv and the collision figures (analysis/outcome.hpp) of the final state,
+  // which is the final snapshot's: `sph fragments` on it gives the same table.
+  void put_fragments(nlohmann::json& j) {
+    const double t0 = now_s();
+    const FragmentTable table = find_fragments(fragment_input<D>(s_.ps, scene_), fragment_settings(scene_));
+    write_text_atomic(opt_.out_dir / "fragments.csv", fragments_csv(table));
+    put_outcome(j, classify_collision(table, collision_pair(&scene_, table)), table);
+    j["fragments_wall_s"] = now_s() - t0;
   }
 
   double mean_neighbours() const {

@@ -1,0 +1,22 @@
+#pragma once
+// `sph fragments SNAPSHOT.h5`: the fragment table (SPEC §4 columns) of one snapshot as CSV
+// on stdout, or with --outcome the collision figures of result.json as JSON.
+#include <optional>
+#include <string>
+
+namespace isph {
+
+struct FragmentsOptions {
+  std::string snapshot;
+  // Overrides of the snapshot's stored scene (analysis.fragments), else SPEC defaults.
+  std::optional<double> linking, damage_below;
+  std::optional<long> min_particles;
+  std::optional<std::string> gravity_bound;  // auto | true | false
+  bool outcome = false;
+};
+
+// 0, or throws InputError (exit 2) naming the file: missing, not HDF5, without x, v, m, h,
+// with inconsistent shapes or non-finite values.
+int fragments_command(const FragmentsOptions& opt);
+
+}  // namespace isph
