@@ -1,11 +1,13 @@
 // The fragment finder (friends-of-friends on the octree, the table's sums and sort) on a
-// debris field: a 3-D perturbed cubic lattice in a unit cube (h = 1.2 dx, linking 1.5, so
-// about 4/3 pi 1.8^3 = 24 friends inside), in which 15 % of the particles are fully damaged
-// (they link to nothing and are groups of one) and 20 planes of particles are cut out so
-// that the rest falls apart into many fragments. One OpenMP thread unless told; the 1e6
-// case runs one iteration.
+// damaged body: a 3-D perturbed cubic lattice in a unit cube (h = 1.2 dx, linking 1.5, so
+// about 4/3 pi 1.8^3 = 24 friends inside) in which every particle of one lattice plane in
+// seven (x, y) or eight (z), and 15 % of the others at random, are fully damaged: they
+// link to nothing and are groups of one. The jitter still links across some cut planes, so
+// the largest fragment holds about half the particles and the rest are many small groups
+// (N = 1e5: 45,602 groups, the largest 51,735 particles). One OpenMP thread; the 1e6 case
+// runs one iteration.
 //   build/bin/bench_fragments                    # N = 1e5 and 1e6, 1 thread
-//   build/bin/bench_fragments --benchmark_filter=Find/100000
+//   build/bin/bench_fragments --benchmark_filter=N:100000
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
