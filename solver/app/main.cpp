@@ -68,7 +68,8 @@ int sph_main(int argc, char** argv) {
   fragments->add_option("snapshot", frag.snapshot, "snapshot file (HDF5 with at least x, v, m, h)")->required();
   auto* o_link = fragments->add_option("--linking", frag_linking, "linking length in units of mean(h_i, h_j)")
                      ->check(CLI::PositiveNumber);
-  auto* o_min = fragments->add_option("--min-particles", frag_min, "smallest group listed")->check(CLI::Range(1L, 1L << 62));
+  auto* o_min = fragments->add_option("--min-particles", frag_min, "smallest group listed (particles)")
+                   ->check(CLI::PositiveNumber);
   auto* o_dmg = fragments->add_option("--damage-below", frag_damage, "particles link only with damage below this")
                     ->check(CLI::PositiveNumber);
   auto* o_grav = fragments->add_option("--gravity-bound", frag_gravity, "merge bound fragments into the largest")

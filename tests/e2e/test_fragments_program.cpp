@@ -170,6 +170,20 @@ TEST(FragmentsProgram, AnyHdf5FileWithXVMH) {
   EXPECT_EQ(rows[0], "fragment,particles,mass,x,y,z,vx,vy,vz,mean_damage,bound");
   EXPECT_EQ(rows[1], "0,1,5,10,0,0,-1,0,0,0,0");
   EXPECT_EQ(rows[2], "1,3,3,1,0,0,1,0,0,0,0");
+  {
+    // A stored scene this build cannot read: a warning, and the default settings.
+    auto f = isph::h5::File::create(d / "odd_scene.h5");
+    const std::vector<double> x{0.0, 1.0, 2.0, 10.0}, h{1.0, 1.0, 1.0, 1.0};
+    f.write_dataset("x", x, {4}, "m", "");
+    f.write_dataset("v", x, {4}, "m/s", "");
+    f.write_dataset("m", h, {4}, "kg", "");
+    f.write_dataset("h", h, {4}, "m", "");
+    f.set_attribute("scene", "scene: [unclosed\n");
+    f.close();
+  }
+  ASSERT_EQ(run(kSph + " fragments " + (d / "odd_scene.h5").string(), d / "t.csv", d / "err"), 0) << slurp(d / "err");
+  EXPECT_NE(slurp(d / "err").find("warning: cannot use the stored scene"), std::string::npos) << slurp(d / "err");
+  EXPECT_EQ(lines(slurp(d / "t.csv")).size(), 3u);
   fs::remove_all(d);
 }
 
