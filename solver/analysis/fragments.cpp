@@ -185,7 +185,7 @@ FragmentTable find_fragments(const FragmentInput& in, const FragmentSettings& se
 std::string format_number(double v) {
   if (v == 0.0) return "0";  // also -0
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general);
   return std::string(buf, r.ptr);
 }
 

@@ -78,7 +78,8 @@ void sort_fragments(std::vector<Fragment>& f);
 // mass_<material>...` and one row per fragment; numbers in shortest round-trip form.
 std::string fragments_csv(const FragmentTable& table);
 
-// Shortest text that reads back as the same double ("0" for 0; "nan", "inf" never occur).
+// Shortest text that reads back as the same double, in %g style (exponent form for large
+// and small magnitudes, so no 20-digit integers); "0" for 0.
 std::string format_number(double v);
 
 }  // namespace isph

@@ -236,6 +236,9 @@ TEST(FragmentTable, CsvColumnsAndNumbers) {
   EXPECT_NE(csv.find("\n2,1,0.5,200,0.5,-0.25,0,1,0,0,0,0,0.5,0.5,0\n"), std::string::npos) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(1.1309733552921045e19), "1.1309733552921045e+19");
+  EXPECT_EQ(format_number(20.0), "20");
+  EXPECT_EQ(std::stod(format_number(1.2345678901234567e-7)), 1.2345678901234567e-7);
   EXPECT_EQ(std::stod(format_number(1.0 / 3.0)), 1.0 / 3.0);
   // Unnamed indices get generic names.
   FragmentInput in = two_bodies();
