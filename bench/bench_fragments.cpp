@@ -7,7 +7,7 @@
 // (N = 1e5: 45,602 groups, the largest 51,735 particles). One OpenMP thread; the 1e6 case
 // runs one iteration.
 //   build/bin/bench_fragments                    # N = 1e5 and 1e6, 1 thread
-//   build/bin/bench_fragments --benchmark_filter=N:100000
+//   build/bin/bench_fragments --benchmark_filter=N:100000/   # 1e5 only
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
