@@ -79,7 +79,11 @@ void BM_FriendsOfFriends(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_FindFragments)->Args({100000, 1})->ArgNames({"N", "threads"})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FindFragments)->Args({1000000, 1})->ArgNames({"N", "threads"})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_FindFragments)
+    ->Args({1000000, 1})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_FriendsOfFriends)->Args({100000, 1})->ArgNames({"N", "threads"})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -124,7 +124,8 @@ void put_outcome(nlohmann::json& j, const CollisionOutcome& o, const FragmentTab
   j["damaged_mass_frac"] = o.damaged_mass_frac;
   j["projectile_mass_in_largest"] = o.projectile_mass_in_largest;
   nlohmann::json retained = nlohmann::json::object();
-  for (const auto& r : o.retained) retained[r.material] = {{"total", r.total}, {"largest", r.largest}, {"second", r.second}};
+  for (const auto& r : o.retained)
+    retained[r.material] = {{"total", r.total}, {"largest", r.largest}, {"second", r.second}};
   j["retained"] = retained;
   j["collision"] = {{"target", o.target},
                     {"projectile", o.projectile},

@@ -128,7 +128,8 @@ TEST(FragmentsProgram, RunWritesTheTableAndTheFiguresAndSphFragmentsReproducesTh
   // Overrides: a linking length below the spacing leaves every particle alone.
   ASSERT_EQ(run(kSph + " fragments " + snap.string() + " --linking 0.1", r.dir / "alone.csv", r.dir / "err"), 0);
   EXPECT_EQ(lines(slurp(r.dir / "alone.csv")).size(), j["particles"].get<std::size_t>() + 1);
-  ASSERT_EQ(run(kSph + " fragments " + snap.string() + " --min-particles 100000", r.dir / "none.csv", r.dir / "err"), 0);
+  ASSERT_EQ(run(kSph + " fragments " + snap.string() + " --min-particles 100000", r.dir / "none.csv", r.dir / "err"),
+            0);
   EXPECT_EQ(lines(slurp(r.dir / "none.csv")).size(), 1u);
   EXPECT_EQ(run(kSph + " fragments " + snap.string() + " --gravity-bound maybe", r.dir / "x", r.dir / "err"), 2);
   EXPECT_EQ(run(kSph + " fragments " + snap.string() + " --linking -1", r.dir / "x", r.dir / "err"), 2);
