@@ -272,7 +272,7 @@ class Runner {
     diag_.open(opt_.out_dir / "diagnostics.csv", s_.step);
     if (already_complete_) {
       log_->line("the run is already complete");
-      if (!result_done() || !fs::exists(opt_.out_dir / "fragments.csv")) {
+      if (!result_done() || !fs::exists(opt_.out_dir / "fragments.csv")) {  // e.g. written by an older build
         model_.derivatives(s_);
         write_result(RunOutcome{kExitOk, "done", ""});
       }
@@ -281,11 +281,13 @@ class Runner {
     write_status("running", "");
   }
 
+  // result.json says done and has the fragment figures.
   bool result_done() const {
     std::ifstream in(opt_.out_dir / "result.json");
     if (!in) return false;
     try {
-      return nlohmann::json::parse(in).value("state", "") == "done";
+      const auto j = nlohmann::json::parse(in);
+      return j.value("state", "") == "done" && j.contains("outcome");
     } catch (const std::exception&) {
       return false;
     }

@@ -149,6 +149,12 @@ TEST(FragmentsProgram, ResumingACompleteRunWritesTheTableAgain) {
   const auto j = nlohmann::json::parse(slurp(r.out / "result.json"));
   EXPECT_EQ(j["outcome"], r.result["outcome"]);
   EXPECT_EQ(j["m_largest"], r.result["m_largest"]);
+  // A result.json without the figures (an older build's) is written again too.
+  auto old = j;
+  old.erase("outcome");
+  std::ofstream(r.out / "result.json") << old.dump(2);
+  ASSERT_EQ(run(kSph + " resume " + r.out.string() + " --quiet", r.dir / "o", r.dir / "e"), 0) << slurp(r.dir / "e");
+  EXPECT_EQ(nlohmann::json::parse(slurp(r.out / "result.json"))["outcome"], r.result["outcome"]);
   fs::remove_all(r.dir);
 }
 
