@@ -136,6 +136,28 @@ TEST(FragmentsProgram, RunWritesTheTableAndTheFiguresAndSphFragmentsReproducesTh
   fs::remove_all(r.dir);
 }
 
+TEST(FragmentsProgram, TwoDropsThatMeetMerge) {
+  // The same discs head-on at 1 m/s from half a millimetre: fluid drops (no strength) that
+  // touch stay together, one fragment holding both bodies.
+  std::string scene = kTwoDiscs;
+  scene.replace(scene.find("end: 1.0e-4"), 11, "end: 2.0e-3");
+  scene.replace(scene.find("velocity: 0.1, impact_parameter: 0.02, gap: 0.01"), 48,
+                "velocity: 1.0, impact_parameter: 0.0, gap: 0.0005");
+  const fs::path d = temp_dir("merge");
+  std::ofstream(d / "scene.yaml") << scene;
+  ASSERT_EQ(run(kSph + " run " + (d / "scene.yaml").string() + " --out " + (d / "out").string() + " --quiet",
+                d / "o", d / "e"),
+            0)
+      << slurp(d / "e");
+  const auto j = nlohmann::json::parse(slurp(d / "out" / "result.json"));
+  EXPECT_EQ(j["n_fragments"], 1);
+  EXPECT_EQ(j["merged"], 1);
+  EXPECT_EQ(j["outcome"], "merge");
+  EXPECT_NEAR(j["accretion_efficiency"].get<double>(), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(j["projectile_mass_in_largest"].get<double>(), j["collision"]["projectile_mass"].get<double>());
+  fs::remove_all(d);
+}
+
 TEST(FragmentsProgram, ResumingACompleteRunWritesTheTableAgain) {
   const Ran r = run_two_discs("resume");
   const std::string csv = slurp(r.out / "fragments.csv");
