@@ -1,0 +1,103 @@
+// Analytic references other than Riemann: the planar Noh solution and the Sedov-Taylor shock
+// radius. Particles laid on the exact solution give zero error; a known displacement of the
+// shock gives the error it must.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/reference.hpp"
+#include "physics/sedov.hpp"
+#include "scene/parse.hpp"
+
+using namespace isph;
+
+namespace {
+
+const char* kNoh = R"(scene: noh
+dimensions: 1
+time: {end: 0.6}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.6666666666666667}}
+bodies:
+  - {name: all, material: gas, shape: {type: box, min: [-1, 0, 0], max: [1, 0, 0]}, spacing: 0.01,
+     state: {density: 1.0, specific_energy: 1.0e-6}}
+reference: {type: noh, rho: 1.0, v: 1.0, interface: 0.0}
+)";
+
+// N particles on [-1, 1] carrying the Noh state of a shock at +-xs.
+ParticleSet<1> noh_particles(double xs, std::size_t n = 2000) {
+  ParticleSet<1> ps;
+  ps.allocate(n, FieldGroups{});
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = -1.0 + (i + 0.5) * 2.0 / n;
+    const bool in = std::abs(x) < xs;
+    ps.x[i][0] = x;
+    ps.rho[i] = in ? 4.0 : 1.0;
+    ps.v[i][0] = in ? 0.0 : (x < 0 ? 1.0 : -1.0);
+    ps.p[i] = in ? 4.0 / 3.0 : 0.0;
+    ps.m[i] = ps.rho[i] * 2.0 / n;
+    ps.h[i] = 0.01;
+  }
+  return ps;
+}
+
+}  // namespace
+
+TEST(References, NohExactStateHasNoErrorAndAMisplacedShockHasItsOwn) {
+  const Scene sc = parse_scene_text(kNoh, "noh.yaml");
+  // At t = 0.6 the shocks stand at +-0.2 (speed (gamma - 1)/2 = 1/3).
+  const auto exact = evaluate_reference<1>(sc, noh_particles(0.2), 0.6);
+  EXPECT_LT(exact.values.at("rho_l1"), 2e-3);  // one particle per side may straddle the jump
+  EXPECT_LT(exact.values.at("p_l1"), 1e-3);
+  // Shocks at +-0.25: 0.1 of length per side carries the wrong state, weighted by volume
+  // m/rho = the cell size: L1(rho) = 2 * 0.05 * 3 / 2 = 0.15.
+  const auto off = evaluate_reference<1>(sc, noh_particles(0.25), 0.6);
+  EXPECT_NEAR(off.values.at("rho_l1"), 0.15, 3e-3);
+  EXPECT_NEAR(off.values.at("p_l1"), 0.1 * (4.0 / 3.0) / 2.0, 2e-3);
+  EXPECT_NEAR(off.values.at("v_l1"), 0.05, 2e-3);
+  EXPECT_EQ(off.values.at("error_l1"), off.values.at("rho_l1"));
+}
+
+TEST(References, SedovShockRadiusFromTheDensityPeak) {
+  const char* yaml = R"(scene: sedov
+dimensions: 3
+time: {end: 0.05}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.4}}
+bodies:
+  - {name: all, material: gas, shape: {type: box, min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5]}, spacing: 0.02,
+     state: {density: 1.0, specific_energy: 1.0e-6}}
+reference: {type: sedov, rho: 1.0, energy: 1.0, gamma: 1.4}
+)";
+  const Scene sc = parse_scene_text(yaml, "sedov.yaml");
+  const double t = 0.05, R = sedov_radius(3, 1.4, 1.0, 1.0, t);
+  EXPECT_NEAR(R, 1.03278 * std::pow(t * t, 0.2), 1e-12);
+  // A random cloud with a thin dense shell at R: the measured radius is within a bin (h).
+  const double h = 0.01;
+  ParticleSet<3> ps;
+  const std::size_t n = 60000;
+  ps.allocate(n, FieldGroups{});
+  std::uint64_t seed = 12345;
+  auto uni = [&] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(seed >> 11) / double(1ULL << 53);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec<3> x;
+    do x = Vec<3>(2 * uni() - 1, 2 * uni() - 1, 2 * uni() - 1) * 0.5;
+    while (x.norm() > 0.5);
+    const double r = x.norm();
+    ps.x[i] = x;
+    ps.rho[i] = 1.0 + 4.0 * std::exp(-std::pow((r - R) / (2 * h), 2));
+    ps.m[i] = ps.rho[i] * 1e-6;
+    ps.h[i] = h;
+  }
+  const auto e = evaluate_reference<3>(sc, ps, t);
+  EXPECT_NEAR(e.values.at("shock_radius"), R, h);
+  EXPECT_LT(e.values.at("shock_radius_error"), h / R);
+  EXPECT_NEAR(e.values.at("peak_density_ratio"), 5.0 / 6.0, 0.1);
+  // gamma without a tabulated constant is bad input
+  std::string bad = yaml;
+  bad.replace(bad.find("gamma: 1.4}\n"), 11, "gamma: 1.3}");
+  EXPECT_THROW(parse_scene_text(bad, "sedov.yaml"), std::exception);
+}
