@@ -187,6 +187,7 @@ void write_snapshot(const std::filesystem::path& file, ParticleSet<D>& ps, const
     f.set_attribute("bodies", meta.bodies);
     f.set_attribute("materials", meta.materials);
     f.set_attribute("units", units::system);
+    for (const auto& [k, v] : meta.numbers) f.set_attribute(k, v);
     {
       h5::Group pad;
       if constexpr (D < 3) {

@@ -10,6 +10,7 @@
 // tensors; the XDMF points at those, readers of the snapshot ignore them.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct SnapshotMeta {
   std::string scene_yaml;    // the resolved scene
   std::string code_version;  // empty: this build's version
   std::vector<std::string> bodies, materials;  // names in index order
+  // Extra root attributes, e.g. the errors against the scene's reference at this time
+  // (`reference_error_l1`, `reference_rho_l2`, ...).
+  std::map<std::string, double> numbers;
 };
 
 // Writes file (atomically: io/atomic_file.hpp) and file with extension .xdmf.

@@ -471,6 +471,8 @@ class Runner {
     meta.code_version = kCodeVersion;
     for (const auto& b : scene_.bodies) meta.bodies.push_back(b.name);
     for (const auto& m : scene_.materials) meta.materials.push_back(m.name);
+    if (scene_.reference)  // the error against the exact solution at every output time
+      for (const auto& [k, v] : evaluate_reference<D>(scene_, s_.ps, s_.t).values) meta.numbers["reference_" + k] = v;
     write_snapshot<D>(opt_.out_dir / "snapshots" / name, s_.ps, meta);
     ++snapshot_index_;
     last_snapshot_ = name;

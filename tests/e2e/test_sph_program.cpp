@@ -112,6 +112,8 @@ TEST(SphProgram, SnapshotsReadableByH5py) {
       "assert f.attrs['dimensions']==1\n"
       "for k in ['x','v','m','rho','u','p','cs','h','material','body']: assert k in f, k\n"
       "assert 'S' not in f and 'damage' not in f\n"
+      "assert 0 < f.attrs['reference_error_l1'] < 0.05, f.attrs['reference_error_l1']\n"
+      "assert f.attrs['reference_rho_l1'] == f.attrs['reference_error_l1']\n"
       "print('ok')\n";
   write(d / "check.py", py);
   auto r = sh("/usr/bin/python3 " + (d / "check.py").string() + " " + (d / "out/snapshots/snap_0003.h5").string());
