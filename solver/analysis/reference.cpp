@@ -17,20 +17,22 @@ ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, dou
 
 // Norms of rho, v_x and p against an exact state per particle.
 template <int D, class Exact>
-ReferenceErrors profile_errors(const std::string& type, const ParticleSet<D>& ps, Exact exact) {
-  std::vector<double> rho(ps.n), v(ps.n), p(ps.n), rho_x(ps.n), v_x(ps.n), p_x(ps.n), w(ps.n);
+ReferenceErrors profile_errors(const ReferenceConfig& rc, const ParticleSet<D>& ps, Exact exact) {
+  std::vector<double> rho, v, p, rho_x, v_x, p_x, w;
   for (std::size_t i = 0; i < ps.n; ++i) {
+    if (rc.window && !((*rc.window)[0] <= ps.x[i][0] && ps.x[i][0] < (*rc.window)[1])) continue;
     const GasState ex = exact(i);
-    rho[i] = ps.rho[i];
-    v[i] = ps.v[i][0];
-    p[i] = ps.p[i];
-    rho_x[i] = ex.rho;
-    v_x[i] = ex.u;
-    p_x[i] = ex.p;
-    w[i] = ps.m[i] / ps.rho[i];
+    rho.push_back(ps.rho[i]);
+    v.push_back(ps.v[i][0]);
+    p.push_back(ps.p[i]);
+    rho_x.push_back(ex.rho);
+    v_x.push_back(ex.u);
+    p_x.push_back(ex.p);
+    w.push_back(ps.m[i] / ps.rho[i]);
   }
   ReferenceErrors r;
-  r.type = type;
+  r.type = rc.type;
+  if (w.empty()) throw RunError("reference." + rc.type + ": no particle inside the reference window");
   auto put = [&](const char* name, const std::vector<double>& a, const std::vector<double>& b) {
     const ErrorNorms e = error_norms(a, b, w);
     r.values[std::string(name) + "_l1"] = e.l1;
@@ -56,7 +58,7 @@ ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, dou
     if (t <= 0.0) return d < 0.0 ? left : right;
     return sol.sample(d / t);
   };
-  return profile_errors<D>(rc.type, ps, [&](std::size_t i) {
+  return profile_errors<D>(rc, ps, [&](std::size_t i) {
     double d = ps.x[i][0] - rc.interface;
     if (L <= 0.0) return sample(d);
     d -= L * std::nearbyint(d / L);
@@ -77,7 +79,7 @@ ReferenceErrors noh_errors(const Scene& scene, const ParticleSet<D>& ps, double 
   const auto& rc = *scene.reference;
   const double g = rc.gamma, us = 0.5 * (g - 1.0) * rc.v;
   const GasState shocked{rc.rho * (g + 1.0) / (g - 1.0), 0.0, 0.5 * rc.rho * rc.v * rc.v * (g + 1.0)};
-  return profile_errors<D>(rc.type, ps, [&](std::size_t i) {
+  return profile_errors<D>(rc, ps, [&](std::size_t i) {
     const double d = ps.x[i][0] - rc.interface;
     if (std::abs(d) < us * t) return shocked;
     return GasState{rc.rho, d < 0.0 ? rc.v : -rc.v, 0.0};

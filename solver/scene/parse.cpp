@@ -456,7 +456,19 @@ ReferenceConfig read_reference(YamlReader r) {
     read_riemann_state(r.section("right", true), ref.right);
     r.get("gamma", ref.gamma, greater_than(1.0));
     r.get("interface", ref.interface);
-  } else if (ref.type == "noh") {
+  }
+  if (ref.type == "sod" || ref.type == "riemann" || ref.type == "noh") {
+    if (r.has("window")) {
+      YamlReader w = r.section("window");
+      std::array<double, 2> win{};
+      w.require("min", win[0]);
+      w.require("max", win[1]);
+      w.done();
+      if (!(win[0] < win[1])) w.fail("max", "expected max > min (" + fmt(win[0]) + "), got " + fmt(win[1]));
+      ref.window = win;
+    }
+  }
+  if (ref.type == "noh") {
     ref.gamma = 5.0 / 3.0;
     r.get("gamma", ref.gamma, greater_than(1.0));
     r.get("rho", ref.rho, positive);

@@ -56,6 +56,11 @@ TEST(References, NohExactStateHasNoErrorAndAMisplacedShockHasItsOwn) {
   EXPECT_NEAR(off.values.at("p_l1"), 0.1 * (4.0 / 3.0) / 2.0, 2e-3);
   EXPECT_NEAR(off.values.at("v_l1"), 0.05, 2e-3);
   EXPECT_EQ(off.values.at("error_l1"), off.values.at("rho_l1"));
+  // A window that holds neither the true nor the misplaced shock sees no error.
+  std::string windowed = kNoh;
+  windowed.replace(windowed.find("interface: 0.0}"), 15, "interface: 0.0, window: {min: -0.15, max: 0.15}}");
+  const Scene sw = parse_scene_text(windowed, "noh.yaml");
+  EXPECT_LT(evaluate_reference<1>(sw, noh_particles(0.25), 0.6).values.at("rho_l1"), 1e-12);
 }
 
 TEST(References, SedovShockRadiusFromTheDensityPeak) {
