@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/kepler.hpp"
 #include "analysis/norms.hpp"
 #include "analysis/riemann.hpp"
 #include "core/error.hpp"
@@ -133,6 +134,57 @@ ReferenceErrors sedov_errors(const Scene& scene, const ParticleSet<D>& ps, doubl
   return r;
 }
 
+// A uniform self-gravitating sphere: the potential energy W = sum m phi / 2 against
+// -3 G M^2 / (5 R) (M the total mass, R the reference radius).
+template <int D>
+ReferenceErrors uniform_sphere_errors(const Scene& scene, const ParticleSet<D>& ps) {
+  ReferenceErrors r;
+  r.type = scene.reference->type;
+  double M = 0.0, W = 0.0;
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    M += ps.m[i];
+    if (!ps.phi.empty()) W += 0.5 * ps.m[i] * ps.phi[i];
+  }
+  const double W_exact = -0.6 * scene.gravity.G * M * M / scene.reference->radius;
+  r.values["potential_energy"] = W;
+  r.values["potential_energy_exact"] = W_exact;
+  r.values["potential_energy_error"] = std::abs(W - W_exact) / std::abs(W_exact);
+  r.values["error_l1"] = r.values["potential_energy_error"];
+  return r;
+}
+
+// A two-body orbit: the bodies' centres of mass against the exact Kepler orbit from the
+// scene's positions and velocities; the error of the relative position over the initial
+// separation (the orbit's phase and shape), and of the relative speed.
+template <int D>
+ReferenceErrors kepler_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
+  ReferenceErrors r;
+  r.type = scene.reference->type;
+  double m[2] = {0, 0};
+  Vec<3> x[2] = {Vec<3>::Zero(), Vec<3>::Zero()}, v[2] = {Vec<3>::Zero(), Vec<3>::Zero()};
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    const int b = ps.body[i];
+    if (b < 0 || b > 1) continue;
+    Vec<3> xi = Vec<3>::Zero(), vi = Vec<3>::Zero();
+    for (int k = 0; k < D; ++k) xi[k] = ps.x[i][k], vi[k] = ps.v[i][k];
+    m[b] += ps.m[i];
+    x[b] += ps.m[i] * xi;
+    v[b] += ps.m[i] * vi;
+  }
+  for (int b = 0; b < 2; ++b) x[b] /= m[b], v[b] /= m[b];
+  const auto& b0 = scene.bodies[0];
+  const auto& b1 = scene.bodies[1];
+  const Vec<3> r0 = Vec<3>(b1.position[0], b1.position[1], b1.position[2]) -
+                    Vec<3>(b0.position[0], b0.position[1], b0.position[2]);
+  const Vec<3> v0 = Vec<3>(b1.velocity[0], b1.velocity[1], b1.velocity[2]) -
+                    Vec<3>(b0.velocity[0], b0.velocity[1], b0.velocity[2]);
+  const KeplerState ex = kepler_propagate(r0, v0, scene.gravity.G * (m[0] + m[1]), t);
+  r.values["orbit_position_error"] = (x[1] - x[0] - ex.r).norm() / r0.norm();
+  r.values["orbit_speed_error"] = std::abs((v[1] - v[0]).norm() - ex.v.norm()) / ex.v.norm();
+  r.values["error_l1"] = r.values["orbit_position_error"];
+  return r;
+}
+
 }  // namespace
 
 template <int D>
@@ -142,6 +194,8 @@ ReferenceErrors evaluate_reference(const Scene& scene, const ParticleSet<D>& ps,
   if (type == "sod" || type == "riemann") return riemann_errors(scene, ps, t);
   if (type == "noh") return noh_errors(scene, ps, t);
   if (type == "sedov") return sedov_errors(scene, ps, t);
+  if (type == "uniform_sphere") return uniform_sphere_errors(scene, ps);
+  if (type == "kepler") return kepler_errors(scene, ps, t);
   throw InputError(scene.source_file + ": reference.type: unknown reference '" + type + "'");
 }
 

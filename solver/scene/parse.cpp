@@ -448,7 +448,7 @@ void read_riemann_state(YamlReader r, RiemannState& s) {
 ReferenceConfig read_reference(YamlReader r) {
   ReferenceConfig ref;
   if (!r.has("type")) r.fail_missing("type");
-  r.get_choice("type", ref.type, {"sod", "riemann", "noh", "sedov"});
+  r.get_choice("type", ref.type, {"sod", "riemann", "noh", "sedov", "uniform_sphere", "kepler"});
   if (ref.type == "sod") {
     r.get("interface", ref.interface);
   } else if (ref.type == "riemann") {
@@ -468,6 +468,7 @@ ReferenceConfig read_reference(YamlReader r) {
       ref.window = win;
     }
   }
+  if (ref.type == "uniform_sphere") r.require("radius", ref.radius, positive);
   if (ref.type == "noh") {
     ref.gamma = 5.0 / 3.0;
     r.get("gamma", ref.gamma, greater_than(1.0));
@@ -573,6 +574,15 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::string& li
   r.done();
 
   check_materials_for_physics(sc, mats);
+  if (sc.reference && (sc.reference->type == "uniform_sphere" || sc.reference->type == "kepler")) {
+    YamlReader rr = r.section("reference");
+    if (sc.physics.gravity == GravityMethod::none)
+      rr.fail("type", "the " + sc.reference->type + " reference needs self-gravity: expected physics.gravity "
+                      "barnes_hut or direct, got none");
+    if (sc.reference->type == "kepler" && sc.bodies.size() != 2)
+      rr.fail("type", "the kepler reference is a two-body orbit: expected exactly 2 bodies, got " +
+                          std::to_string(sc.bodies.size()));
+  }
 
   YAML::Emitter out;
   out << root;

@@ -164,6 +164,7 @@ struct ReferenceConfig {
   double v = 1.0;                // noh: the speed of each stream towards the plane
   double energy = 1.0;           // sedov: the blast energy (J; per unit length in 2-D)
   std::array<double, 3> centre{};  // sedov: the blast centre
+  double radius = 0.0;           // uniform_sphere: the sphere's radius
   // Profile references: only particles with window min <= x < max enter the norms
   // (empty: all), e.g. to leave out the free ends of an open tube.
   std::optional<std::array<double, 2>> window;

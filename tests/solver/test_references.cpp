@@ -3,8 +3,10 @@
 // shock gives the error it must.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
+#include "analysis/kepler.hpp"
 #include "analysis/reference.hpp"
 #include "physics/sedov.hpp"
 #include "scene/parse.hpp"
@@ -105,4 +107,26 @@ reference: {type: sedov, rho: 1.0, energy: 1.0, gamma: 1.4}
   std::string bad = yaml;
   bad.replace(bad.find("gamma: 1.4}\n"), 11, "gamma: 1.3}");
   EXPECT_THROW(parse_scene_text(bad, "sedov.yaml"), std::exception);
+}
+
+TEST(References, KeplerPropagationClosesOrbitsAndConservesEnergyAndAngularMomentum) {
+  const double mu = 1.0;
+  // circular, r = 1: a quarter period turns the position by 90 degrees
+  const KeplerState q = kepler_propagate(Vec<3>(1, 0, 0), Vec<3>(0, 1, 0), mu, 0.5 * M_PI);
+  EXPECT_NEAR((q.r - Vec<3>(0, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((q.v - Vec<3>(-1, 0, 0)).norm(), 0.0, 1e-12);
+  // e = 0.5 from apocentre (as the orbit test of the solver): back after whole periods,
+  // at pericentre after half of one, energy and angular momentum the same all along
+  const double e = 0.5, a = 1.0 / (1.0 + e), T = 2.0 * M_PI * std::pow(a, 1.5);
+  const Vec<3> r0(1, 0, 0), v0(0, std::sqrt(1.0 - e), 0);
+  const auto energy = [&](const KeplerState& s) { return 0.5 * s.v.squaredNorm() - mu / s.r.norm(); };
+  const KeplerState s0{r0, v0};
+  for (double t : {0.3 * T, 0.5 * T, T, 3.0 * T}) {
+    const KeplerState s = kepler_propagate(r0, v0, mu, t);
+    EXPECT_NEAR(energy(s), energy(s0), 1e-12) << t;
+    EXPECT_NEAR(s.r.cross(s.v).z(), r0.cross(v0).z(), 1e-12) << t;
+  }
+  EXPECT_NEAR((kepler_propagate(r0, v0, mu, 3.0 * T).r - r0).norm(), 0.0, 1e-10);
+  EXPECT_NEAR(kepler_propagate(r0, v0, mu, 0.5 * T).r.norm(), a * (1.0 - e), 1e-12);
+  EXPECT_THROW(kepler_propagate(r0, Vec<3>(0, 1.5, 0), mu, 1.0), std::invalid_argument);  // unbound
 }
