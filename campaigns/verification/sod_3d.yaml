@@ -1,0 +1,9 @@
+# Verification: Sod in a periodic 2 x 0.25 x 0.25 tube, equal spacing with masses carrying the
+# density jump; 13,824 / 32,768 / 64,000 particles (spacing 1/48, 1/64, 1/80).
+campaign: verify-sod-3d
+base: scenes/sod_3d.yaml
+zip:
+  - {bodies.left.spacing: [0.0208333333333333, 0.015625, 0.0125],
+     bodies.right.spacing: [0.0208333333333333, 0.015625, 0.0125]}
+run: {jobs: 1, threads_per_job: 2}
+report: {verification: true}
