@@ -1,0 +1,224 @@
+// The `campaign` program: run, status, expand, report (SPEC §1). Exit status of `run`:
+// 0 every job done, 1 some failed (listed), 2 bad input (nothing written), 75 the results
+// are in use by another `campaign run`, 128 + signal when stopped by SIGINT / SIGTERM.
+#include <sched.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "campaign/grid.hpp"
+#include "campaign/local_executor.hpp"
+#include "campaign/report.hpp"
+#include "campaign/slurm.hpp"
+#include "campaign/status_view.hpp"
+#include "campaign/store.hpp"
+#include "core/error.hpp"
+#include "isph_version.hpp"
+
+namespace fs = std::filesystem;
+using namespace isph;
+using namespace isph::campaign;
+
+namespace {
+
+int cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// The solver program: --sph, $ISPH_SPH, or `sph` beside this program.
+std::string find_sph(const std::string& given) {
+  std::vector<std::string> tries;
+  if (!given.empty()) tries.push_back(given);
+  if (const char* e = std::getenv("ISPH_SPH")) tries.push_back(e);
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n > 0) tries.push_back((fs::path(std::string(buf, static_cast<std::size_t>(n))).parent_path() / "sph").string());
+  for (const auto& t : tries)
+    if (access(t.c_str(), X_OK) == 0) return fs::absolute(t).lexically_normal().string();
+  std::string list;
+  for (const auto& t : tries) list += (list.empty() ? "" : ", ") + t;
+  throw InputError("cannot find the solver program sph (looked at " + list + "); give --sph PATH");
+}
+
+struct Loaded {
+  Grid grid;
+  Expansion ex;
+};
+
+Loaded load(const std::string& file) {
+  Loaded l{parse_grid_file(file), {}};
+  l.ex = expand_grid(l.grid);
+  return l;
+}
+
+Store store_for(const Grid& g, const std::string& results) {
+  return Store{results.empty() ? default_results(g) : fs::path(results)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ImpactSPH campaigns: parameter grids of sph runs, resumable, with summary tables and figures"};
+  app.set_version_flag("--version", std::string("campaign ") + kCodeVersion);
+  app.require_subcommand(1);
+
+  std::string grid_file, results, backend = "local", sph_path, progress = "auto";
+  int jobs = 0, threads = 0;
+  bool retry_failed = false, no_report = false, no_figures = false;
+  double stale_after = 600.0;
+
+  auto* run = app.add_subcommand("run", "run every job of the grid not yet done, resume interrupted ones, then report");
+  run->add_option("grid", grid_file, "campaign file (YAML)")->required();
+  run->add_option("--jobs", jobs, "jobs at a time (default: run.jobs, else fill the cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads-per-job", threads, "threads of each job (default: run.threads_per_job, else fill the cores)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--backend", backend, "local: run here; slurm: write an sbatch array script")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  run->add_flag("--retry-failed", retry_failed, "run failed jobs again (from their checkpoints)");
+  run->add_option("--results", results, "results folder (default results/<campaign>)");
+  run->add_option("--sph", sph_path, "the solver program (default: sph beside this program)");
+  run->add_option("--stale-after", stale_after, "s without heartbeat before a job on another host counts as dead")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--progress", progress, "auto: live line on a terminal, plain lines otherwise")
+      ->check(CLI::IsMember({"auto", "plain", "none"}));
+  run->add_flag("--no-report", no_report, "do not write the report at the end");
+  run->add_flag("--no-figures", no_figures, "report without figures");
+
+  auto* status = app.add_subcommand("status", "one line per job: id, parameters, state, progress, wall time, ETA");
+  status->add_option("grid", grid_file, "campaign file (YAML)")->required();
+  status->add_option("--results", results, "results folder (default results/<campaign>)");
+
+  auto* expand = app.add_subcommand("expand", "print the jobs the grid expands to (id first), run nothing");
+  expand->add_option("grid", grid_file, "campaign file (YAML)")->required();
+
+  auto* report = app.add_subcommand("report", "(re)write summary.csv, fragments.csv and the figures");
+  report->add_option("grid", grid_file, "campaign file (YAML)")->required();
+  report->add_option("--results", results, "results folder (default results/<campaign>)");
+  report->add_flag("--no-figures", no_figures, "only the CSV tables");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*expand) {
+      const Loaded l = load(grid_file);
+      for (const Job& j : l.ex.jobs)
+        std::printf("%s  %s  particles=%ld\n", j.id.c_str(), j.describe().c_str(), j.particles);
+      std::fprintf(stderr, "%s: %zu jobs (%zu combinations, %zu excluded)\n", l.grid.name.c_str(), l.ex.jobs.size(),
+                   l.ex.combinations, l.ex.excluded);
+      return 0;
+    }
+    if (*status) {
+      const Loaded l = load(grid_file);
+      print_status(l.grid, l.ex, store_for(l.grid, results), 600.0, stdout);
+      return 0;
+    }
+    if (*report) {
+      const Loaded l = load(grid_file);
+      const Store store = store_for(l.grid, results);
+      std::error_code ec;
+      if (!fs::is_directory(store.root, ec))
+        throw InputError(store.root.string() + ": no results yet (run `campaign run " + grid_file + "` first)");
+      ReportOptions ro;
+      ro.figures = !no_figures;
+      write_report(l.grid, l.ex, store, ro);
+      return 0;
+    }
+    if (*run) {
+      const Loaded l = load(grid_file);  // every job validated before anything is written
+      const Grid& g = l.grid;
+      const std::string sph = find_sph(sph_path);
+      const Store store = store_for(g, results);
+      const int n_jobs = static_cast<int>(l.ex.jobs.size());
+      int J = jobs > 0 ? jobs : g.run.jobs, T = threads > 0 ? threads : g.run.threads_per_job;
+      const int C = cores();
+      if (J <= 0 && T <= 0) J = std::max(1, std::min(C, n_jobs));
+      if (J <= 0) J = std::max(1, C / T);
+      if (T <= 0) T = std::max(1, C / J);
+
+      if (backend == "slurm") {
+        const CampaignLock lock = CampaignLock::acquire(store.root);
+        write_campaign_yaml(store, g, l.ex);
+        SlurmOptions so;
+        so.threads = T;
+        so.max_parallel = jobs > 0 ? jobs : g.run.jobs;
+        so.max_wall = g.run.max_wall_per_job;
+        so.sph = sph;
+        so.retry_failed = retry_failed;
+        so.retries = g.run.retries;
+        const SlurmArray a = write_slurm_array(g, l.ex.jobs, store, so);
+        std::printf("%s: %d of %d jobs to run (%d done, %d failed and out of retries)\n", g.name.c_str(), a.tasks_count,
+                    n_jobs, a.done, a.skipped_failed);
+        std::printf("wrote %s (tasks in %s)\n", a.script.string().c_str(), a.tasks.string().c_str());
+        if (a.tasks_count > 0) {
+          std::printf("submit it on the cluster (the results folder must be shared with the nodes):\n");
+          std::printf("  sbatch %s\n", fs::absolute(a.script).lexically_normal().string().c_str());
+          std::printf("follow it with `campaign status %s`; when it has finished, `campaign report %s` writes the tables "
+                      "and figures, and `campaign run %s --backend slurm` writes a new array for what is left\n",
+                      grid_file.c_str(), grid_file.c_str(), grid_file.c_str());
+        }
+        return 0;
+      }
+
+      std::optional<CampaignLock> lock;
+      try {
+        lock.emplace(CampaignLock::acquire(store.root));
+      } catch (const Locked& e) {
+        std::fprintf(stderr, "campaign: %s\n", e.what());
+        return kExitLocked;
+      }
+      write_campaign_yaml(store, g, l.ex);
+      std::fprintf(stderr, "campaign %s: %d jobs (%zu combinations, %zu excluded) in %s\n", g.name.c_str(), n_jobs,
+                   l.ex.combinations, l.ex.excluded, store.root.string().c_str());
+      ExecOptions eo;
+      eo.jobs = J;
+      eo.threads = T;
+      eo.max_wall = g.run.max_wall_per_job;
+      eo.retries = g.run.retries;
+      eo.retry_failed = retry_failed;
+      eo.sph = sph;
+      eo.stale_after = stale_after;
+      eo.progress = progress == "auto" ? -1 : progress == "plain" ? 1 : 0;
+      const ExecResult r = run_local(store, l.ex.jobs, eo, g.name);
+      if (r.signal) {
+        std::fprintf(stderr, "campaign: stopped by %s: %d done, %d failed, %d not finished; `campaign run %s` continues\n",
+                     strsignal(r.signal), r.done, r.failed, r.not_finished, grid_file.c_str());
+        return 128 + r.signal;
+      }
+      if (!no_report) {
+        ReportOptions ro;
+        ro.figures = !no_figures;
+        try {
+          write_report(g, l.ex, store, ro);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "campaign: warning: the report failed: %s\n", e.what());
+        }
+      }
+      std::fprintf(stderr, "campaign %s: %d of %d jobs done, %d failed\n", g.name.c_str(), r.done, n_jobs, r.failed);
+      for (const auto& [id, err] : r.failures)
+        std::fprintf(stderr, "  failed %s (%s): %s\n", id.c_str(), (store.job_dir(id) / "log.txt").string().c_str(),
+                     err.c_str());
+      if (r.failed > 0) return kExitRunFailed;
+      return r.not_finished > 0 ? kExitRunFailed : kExitOk;
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "campaign: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const Locked& e) {
+    std::fprintf(stderr, "campaign: %s\n", e.what());
+    return kExitLocked;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "campaign: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}

@@ -1,0 +1,304 @@
+#include "campaign/report.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+
+#ifndef ISPH_SOURCE_DIR
+#define ISPH_SOURCE_DIR ""
+#endif
+
+namespace isph::campaign {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nlohmann::json();
+  }
+}
+
+std::string number_text(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string cell(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::boolean: return j.get<bool>() ? "1" : "0";
+    case nlohmann::json::value_t::number_integer: return std::to_string(j.get<long long>());
+    case nlohmann::json::value_t::number_unsigned: return std::to_string(j.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float: return number_text(j.get<double>());
+    case nlohmann::json::value_t::string: return j.get<std::string>();
+    case nlohmann::json::value_t::null: return "";
+    default: return j.dump();
+  }
+}
+
+bool is_reference_norm(const std::string& k) {
+  static const std::regex re(R"(^[A-Za-z0-9]+_(l1|l2|linf)$)");
+  return k != "error_l1" && std::regex_match(k, re);
+}
+
+std::string self_dir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  return fs::path(std::string(buf, static_cast<std::size_t>(n))).parent_path().string();
+}
+
+std::string find_script() {
+  if (const char* e = std::getenv("ISPH_FIGURES_SCRIPT")) return e;
+  std::vector<fs::path> tries;
+  if (std::string(ISPH_SOURCE_DIR).size()) tries.push_back(fs::path(ISPH_SOURCE_DIR) / "scripts" / "campaign_figures.py");
+  const std::string me = self_dir();
+  if (!me.empty()) tries.push_back(fs::path(me) / ".." / ".." / "scripts" / "campaign_figures.py");
+  std::error_code ec;
+  for (const auto& p : tries)
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  return "";
+}
+
+std::string find_python() {
+  if (const char* e = std::getenv("ISPH_PYTHON")) return e;
+  std::error_code ec;
+  if (fs::exists("/usr/bin/python3", ec)) return "/usr/bin/python3";  // Debian's, with python3-matplotlib
+  return "python3";
+}
+
+// Runs a program, its output into `out`; returns its exit status (127: not started).
+int run_program(const std::vector<std::string>& args, const fs::path& out) {
+  std::vector<std::string> a = args;
+  std::vector<char*> argv;
+  for (auto& s : a) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const std::string out_s = out.string();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(out_s.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+    }
+    setenv("MPLBACKEND", "Agg", 1);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  if (pid < 0) return 127;
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void append_row(std::string& out, const std::vector<std::string>& row) {
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (i) out += ',';
+    out += csv_field(row[i]);
+  }
+  out += '\n';
+}
+
+}  // namespace
+
+const std::vector<std::string>& summary_columns() {
+  static const std::vector<std::string> c{
+      "job_id", "state", "particles", "steps", "wall_s", "t_end", "energy_error", "momentum_error",
+      "angular_momentum_error", "n_fragments", "m_largest", "m_second", "m_largest_frac", "m_second_frac", "merged",
+      "outcome", "accretion_efficiency", "damaged_mass_frac", "projectile_mass_in_largest"};
+  return c;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store, const ReportOptions& opt) {
+  ReportResult rr;
+  std::error_code ec;
+  fs::create_directories(store.root, ec);
+
+  // ---- summary.csv ---------------------------------------------------------------------
+  std::vector<nlohmann::json> results;
+  std::vector<std::string> states;
+  std::set<std::string> norms;
+  bool any_l1 = false;
+  for (const Job& j : ex.jobs) {
+    const fs::path dir = store.job_dir(j.id);
+    nlohmann::json r = read_json(dir / "result.json");
+    if (!r.is_object()) r = nlohmann::json::object();
+    for (const auto& [k, v] : r.items()) {
+      if (k == "error_l1") any_l1 = true;
+      if (is_reference_norm(k) && v.is_number()) norms.insert(k);
+    }
+    results.push_back(r);
+    const JobStatus st = read_status(dir);
+    states.push_back(fs::is_directory(dir, ec) ? st.state : "pending");
+  }
+  std::vector<std::string> cols = summary_columns();
+  if (any_l1) cols.push_back("error_l1");
+  for (const auto& n : norms) cols.push_back(n);
+  const std::size_t n_result_cols = cols.size();
+  const auto axes = g.axis_paths();
+  for (const auto& a : axes) cols.push_back(a);
+
+  std::string csv;
+  append_row(csv, cols);
+  for (std::size_t k = 0; k < ex.jobs.size(); ++k) {
+    const Job& j = ex.jobs[k];
+    std::vector<std::string> row;
+    for (std::size_t i = 0; i < n_result_cols; ++i) {
+      const std::string& c = cols[i];
+      if (c == "job_id")
+        row.push_back(j.id);
+      else if (c == "state")
+        row.push_back(states[k]);
+      else if (c == "particles" && !results[k].contains("particles"))
+        row.push_back(std::to_string(j.particles));
+      else
+        row.push_back(results[k].contains(c) ? cell(results[k][c]) : "");
+    }
+    for (const auto& a : axes) row.push_back(j.param(a));
+    append_row(csv, row);
+    ++rr.rows;
+  }
+  rr.summary = store.root / "summary.csv";
+  write_text_atomic(rr.summary, csv);
+
+  // ---- fragments.csv -------------------------------------------------------------------
+  std::vector<std::string> fcols;  // union, in order of first appearance
+  std::vector<std::pair<std::string, std::map<std::string, std::string>>> frows;
+  for (const Job& j : ex.jobs) {
+    std::ifstream in(store.job_dir(j.id) / "fragments.csv");
+    if (!in) continue;
+    std::string line;
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const auto f = split_csv_line(line);
+      if (header.empty()) {
+        header = f;
+        for (const auto& h : header)
+          if (h != "job_id" && std::find(fcols.begin(), fcols.end(), h) == fcols.end()) fcols.push_back(h);
+        continue;
+      }
+      std::map<std::string, std::string> m;
+      for (std::size_t i = 0; i < header.size() && i < f.size(); ++i) m[header[i]] = f[i];
+      frows.emplace_back(j.id, std::move(m));
+    }
+  }
+  std::string fcsv = "job_id";
+  for (const auto& c : fcols) {
+    fcsv += ',';
+    fcsv += csv_field(c);
+  }
+  fcsv += "\n";
+  for (const auto& [id, m] : frows) {
+    fcsv += id;
+    for (const auto& c : fcols) {
+      const auto it = m.find(c);
+      fcsv += ',';
+      if (it != m.end()) fcsv += csv_field(it->second);
+    }
+    fcsv += "\n";
+    ++rr.fragment_rows;
+  }
+  rr.fragments = store.root / "fragments.csv";
+  write_text_atomic(rr.fragments, fcsv);
+
+  // ---- figures -------------------------------------------------------------------------
+  if (opt.figures) {
+    const std::string script = find_script();
+    if (script.empty()) {
+      rr.warnings.push_back("figures skipped: scripts/campaign_figures.py not found (set ISPH_FIGURES_SCRIPT)");
+    } else {
+      const fs::path log = store.root / ".figures.log";
+      std::vector<std::string> args{find_python(), script, rr.summary.string(), store.root.string(), "--axes"};
+      for (const auto& a : axes) args.push_back(a);
+      const int rc = run_program(args, log);
+      std::string out = slurp(log);
+      fs::remove(log, ec);
+      while (!out.empty() && out.back() == '\n') out.pop_back();
+      if (rc == 0) {
+        std::istringstream ss(out);
+        for (std::string l; std::getline(ss, l);)
+          if (l.rfind("wrote ", 0) == 0) rr.figures.push_back(l.substr(6));
+      } else if (rc == 3) {
+        rr.warnings.push_back("figures skipped: " + (out.empty() ? std::string("matplotlib is missing") : out) +
+                              " (Debian: apt-get install python3-matplotlib); the CSV tables are written");
+      } else if (rc == 127) {
+        rr.warnings.push_back("figures skipped: cannot run " + args[0] + "; the CSV tables are written");
+      } else {
+        rr.warnings.push_back("figures failed (exit " + std::to_string(rc) + "): " + out);
+      }
+    }
+  }
+  if (!opt.quiet) {
+    std::fprintf(stderr, "report: %s (%d jobs), %s (%d fragments)", rr.summary.string().c_str(), rr.rows,
+                 rr.fragments.string().c_str(), rr.fragment_rows);
+    if (!rr.figures.empty()) std::fprintf(stderr, ", %zu figures", rr.figures.size());
+    std::fprintf(stderr, "\n");
+    for (const auto& w : rr.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
+  return rr;
+}
+
+}  // namespace isph::campaign

@@ -1,0 +1,50 @@
+#pragma once
+// `campaign report` (and the end of `campaign run`): the campaign's tables and figures from
+// what is on disk (SPEC §4).
+//
+//   summary.csv     one row per job of the grid: the contract's columns in order
+//                   (job_id, state, particles, ... projectile_mass_in_largest), then
+//                   error_l1 and the other reference norms (rho_l1, ...) when any job has
+//                   them, then one column per matrix/zip axis named by its dotted path.
+//                   Values come from each job's result.json under the column's name; a key
+//                   a job's result.json lacks (or a job not run yet) is an empty cell.
+//                   Booleans are written 1/0, numbers in shortest round-trip form.
+//   fragments.csv   every job's DIR/fragments.csv (written by sph at the end of a run), its
+//                   rows prefixed by job_id; columns are the union over the jobs, in order
+//                   of first appearance (jobs with other bodies or materials leave cells empty).
+//   *.png           scripts/campaign_figures.py with Debian's /usr/bin/python3 and
+//                   matplotlib: largest-fragment fraction against each axis, an outcome map
+//                   over the first two axes that vary, energy error against wall time per
+//                   job. Without python or matplotlib a warning, and the tables are written.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "campaign/grid.hpp"
+#include "campaign/store.hpp"
+
+namespace isph::campaign {
+
+// The contract's first columns (SPEC §4), in order.
+const std::vector<std::string>& summary_columns();
+
+struct ReportOptions {
+  bool figures = true;
+  bool quiet = false;  // no notes on stderr
+};
+
+struct ReportResult {
+  std::filesystem::path summary, fragments;
+  std::vector<std::filesystem::path> figures;
+  std::vector<std::string> warnings;
+  int rows = 0, fragment_rows = 0;
+};
+
+ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store, const ReportOptions& opt);
+
+// One CSV field, quoted when it needs to be (RFC 4180).
+std::string csv_field(const std::string& s);
+// Splits one CSV line (RFC 4180 quoting).
+std::vector<std::string> split_csv_line(const std::string& line);
+
+}  // namespace isph::campaign
