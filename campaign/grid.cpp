@@ -251,9 +251,9 @@ Grid parse_grid_text(const std::string& text, const std::string& file) {
     g.base = load_yaml(read_text(g.base_file, "the base scene of " + file), g.base_file);
     g.scene_source = g.base_file;
   } else {
-    g.base = g.root["scene"];
-    if (!g.base.IsMap()) r.fail("scene", "expected the scene as a mapping, got " + yaml_describe(g.base));
-    g.base = YAML::Clone(g.base);
+    const YAML::Node inline_scene = g.root["scene"];
+    if (!inline_scene.IsMap()) r.fail("scene", "expected the scene as a mapping, got " + yaml_describe(inline_scene));
+    g.base.reset(YAML::Clone(inline_scene));  // (operator= would write through to the grid's node)
     g.scene_source = file;
   }
   if (!g.base.IsMap()) throw InputError(g.scene_source + ": expected a scene (a mapping of keys)");
@@ -354,15 +354,24 @@ namespace {
 struct Built {
   long particles = 0;
   double h_min = 0.0;
+  double v_signal = 0.0;  // largest sound speed + speed at t = 0
 };
 
+// The initial state, and what the expected cost needs: steps ~ t_end v_signal / (C h_min).
 template <int D>
 Built build_state(const Scene& sc) {
   Model<D> model(sc);
-  const State<D> s = make_initial_state<D>(sc, model.field_groups());
+  State<D> s = make_initial_state<D>(sc, model.field_groups());
+  model.equation_of_state(s);
   Built b;
   b.particles = static_cast<long>(s.ps.n);
   b.h_min = s.ps.n ? *std::min_element(s.ps.h.begin(), s.ps.h.begin() + s.ps.n) : 0.0;
+  double cs = 0.0, v = 0.0;
+  for (std::size_t i = 0; i < s.ps.n; ++i) {
+    cs = std::max(cs, s.ps.cs[i]);
+    v = std::max(v, s.ps.v[i].norm());
+  }
+  b.v_signal = cs + v;
   return b;
 }
 
@@ -482,7 +491,8 @@ Expansion expand_grid(const Grid& g) {
         job.dimensions = sc.dimensions;
         job.particles = b.particles;
         job.t_end = sc.time.end;
-        job.cost = b.h_min > 0.0 ? double(b.particles) * sc.time.end / b.h_min : double(b.particles);
+        job.cost = b.h_min > 0.0 && b.v_signal > 0.0 ? double(b.particles) * sc.time.end * b.v_signal / b.h_min
+                                                     : double(b.particles);
       } catch (const InputError& err) {
         // The base's own fault: report it with the base's lines.
         if (!base_checked) {

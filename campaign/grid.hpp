@@ -79,7 +79,7 @@ struct Job {
   int dimensions = 3;
   long particles = 0;
   double t_end = 0.0;
-  double cost = 0.0;             // relative expected cost: particles x t_end / h_min
+  double cost = 0.0;             // expected cost: particles x t_end x (c_max + v_max) / h_min
   std::size_t index = 0;         // combination number in expansion order
 
   std::string describe() const;  // "path=value path=value"

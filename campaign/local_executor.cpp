@@ -149,7 +149,7 @@ class Executor {
     if (!queue_.empty() || !slots_.empty())
       view_.event(std::to_string(jobs_.size()) + " jobs: " + std::to_string(res_.done) + " done, " +
                   std::to_string(queue_.size()) + " to run, " + std::to_string(res_.failed) + " failed; " +
-                  std::to_string(opt_.jobs) + " at a time x " + std::to_string(opt_.threads) + " threads");
+                  std::to_string(opt_.jobs) + " at a time, " + std::to_string(opt_.threads) + " threads each");
     while (!queue_.empty() || !slots_.empty()) {
       if (g_stop) stop();
       while (!stopping_ && !queue_.empty() && static_cast<int>(slots_.size()) < opt_.jobs) launch();
@@ -433,29 +433,31 @@ class Executor {
   // Wall seconds left: each running job from its own rate, the queue from the wall time per
   // unit of expected cost seen so far, shared by the slots.
   double eta() const {
-    double per_cost = 0.0, cost = 0.0, wall = 0.0;
+    double cost = 0.0, wall = 0.0;
     for (const auto& [c, w] : walls_) {
       cost += c;
       wall += w;
     }
     const double now = monotonic_seconds();
+    for (const Slot& s : slots_) {
+      const double dp = s.progress - s.progress0;
+      if (dp > 0.02) {
+        cost += s.job->cost * dp;
+        wall += now - s.started;
+      }
+    }
+    if (!(cost > 0.0)) return -1.0;
+    const double per_cost = wall / cost;
     double running_left = 0.0, running_max = 0.0;
     for (const Slot& s : slots_) {
       const double dp = s.progress - s.progress0, el = now - s.started;
-      if (dp > 0.02) {
-        const double left = el * (1.0 - s.progress) / dp;
-        running_left += left;
-        running_max = std::max(running_max, left);
-        cost += s.job->cost * dp;
-        wall += el;
-      } else {
-        return -1.0;
-      }
+      const double left = dp > 0.02 ? el * (1.0 - s.progress) / dp
+                                    : std::max(0.0, s.job->cost * (1.0 - s.progress0) * per_cost - el);
+      running_left += left;
+      running_max = std::max(running_max, left);
     }
-    if (cost > 0.0) per_cost = wall / cost;
     double queued = 0.0;
     for (const Queued& q : queue_) queued += q.remaining_cost;
-    if (queued > 0.0 && per_cost <= 0.0) return -1.0;
     return std::max(running_max, (running_left + queued * per_cost) / std::max(1, opt_.jobs));
   }
 

@@ -28,5 +28,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
     target_compile_definitions(campaign_tests PRIVATE
       ISPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin" ISPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     gtest_discover_tests(campaign_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${ISPH_TEST_ENV}")
+    add_dependencies(campaign_tests campaign sph)
   endif()
 endif()

@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""Figures of a campaign from its summary.csv; called by `campaign report`.
+
+    campaign_figures.py SUMMARY.csv OUTDIR --axes PATH [PATH ...]
+
+Writes into OUTDIR
+  largest_fraction.png     m_largest_frac against each matrix axis (one panel per axis)
+  outcome_map.png          the outcome of each job over the first two axes that vary
+                           (the job's state where no outcome is known yet)
+  energy_error_vs_wall.png each job's relative energy error against its wall time
+and prints one `wrote PATH` line per figure. Exit status 3 when matplotlib is missing
+(Debian: apt-get install python3-matplotlib), 2 on bad arguments.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+
+def number(s):
+    try:
+        v = float(s)
+    except (TypeError, ValueError):
+        return None
+    return v if math.isfinite(v) else None
+
+
+def axis_positions(values):
+    """x positions for an axis's values: the numbers themselves, or category indices."""
+    nums = [number(v) for v in values]
+    if all(n is not None for n in nums):
+        return nums, None
+    cats = []
+    for v in values:
+        if v not in cats:
+            cats.append(v)
+    return [cats.index(v) for v in values], cats
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("summary")
+    ap.add_argument("outdir")
+    ap.add_argument("--axes", nargs="*", default=[])
+    a = ap.parse_args()
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        print(f"matplotlib is missing for {sys.executable} ({e})")
+        return 3
+
+    with open(a.summary, newline="") as f:
+        rows = list(csv.DictReader(f))
+    axes = [x for x in a.axes if rows and x in rows[0]]
+    os.makedirs(a.outdir, exist_ok=True)
+    written = []
+
+    def save(fig, name):
+        path = os.path.join(a.outdir, name)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+
+    def label_of(r):
+        return r.get("outcome") or r.get("state") or "?"
+
+    labels = sorted({label_of(r) for r in rows})
+    cmap = plt.get_cmap("tab10")
+    colour = {l: cmap(i % 10) for i, l in enumerate(labels)}
+
+    # 1. Largest-fragment fraction against each axis.
+    panels = axes or ["job"]
+    fig, axs = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
+    have = [r for r in rows if number(r.get("m_largest_frac")) is not None]
+    for ax, path in zip(axs[0], panels):
+        vals = [r.get(path, "") if path != "job" else r["job_id"] for r in have]
+        xs, cats = axis_positions(vals)
+        for x, r in zip(xs, have):
+            l = label_of(r)
+            ax.scatter([x], [number(r["m_largest_frac"])], color=colour[l], s=30)
+        if cats:
+            ax.set_xticks(range(len(cats)))
+            ax.set_xticklabels(cats, rotation=30, ha="right", fontsize=8)
+        ax.set_xlabel(path, fontsize=9)
+        ax.set_ylabel("m_largest / total mass")
+        ax.set_ylim(0, 1.05)
+        ax.grid(alpha=0.3)
+        if not have:
+            ax.text(0.5, 0.5, "no m_largest_frac in the results yet", ha="center", va="center",
+                    transform=ax.transAxes, fontsize=9, color="grey")
+    handles = [plt.Line2D([], [], marker="o", ls="", color=colour[l], label=l) for l in labels]
+    if handles:
+        axs[0][-1].legend(handles=handles, fontsize=8, loc="lower right")
+    fig.suptitle("largest fragment", fontsize=11)
+    fig.tight_layout()
+    save(fig, "largest_fraction.png")
+
+    # 2. Outcome map over the first two axes that vary.
+    varying = [p for p in axes if len({r.get(p, "") for r in rows}) > 1]
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    if varying:
+        px = varying[0]
+        py = varying[1] if len(varying) > 1 else None
+        xs, xcats = axis_positions([r.get(px, "") for r in rows])
+        ys, ycats = axis_positions([r.get(py, "") for r in rows]) if py else ([0.0] * len(rows), None)
+        # Jobs sharing a cell (other axes vary too) are spread around its centre.
+        ux = sorted(set(xs))
+        uy = sorted(set(ys))
+        dx = (min(b - a for a, b in zip(ux, ux[1:])) if len(ux) > 1 else 1.0) * 0.3
+        dy = (min(b - a for a, b in zip(uy, uy[1:])) if len(uy) > 1 else 1.0) * 0.3
+        cells = {}
+        for i, key in enumerate(zip(xs, ys)):
+            cells.setdefault(key, []).append(i)
+        for (x, y), members in cells.items():
+            n = len(members)
+            for k, i in enumerate(members):
+                ang = 2 * math.pi * k / n
+                ox, oy = (dx * math.cos(ang), dy * math.sin(ang)) if n > 1 else (0.0, 0.0)
+                l = label_of(rows[i])
+                ax.scatter([x + ox], [y + oy], color=colour[l], s=120, marker="s", edgecolor="k", lw=0.5)
+        if xcats:
+            ax.set_xticks(range(len(xcats)))
+            ax.set_xticklabels(xcats)
+        if ycats:
+            ax.set_yticks(range(len(ycats)))
+            ax.set_yticklabels(ycats)
+        ax.set_xlabel(px, fontsize=9)
+        ax.set_ylabel(py or "", fontsize=9)
+        ax.margins(0.2)
+    else:
+        ax.text(0.5, 0.5, "no axis varies", ha="center", va="center", transform=ax.transAxes)
+    handles = [plt.Line2D([], [], marker="s", ls="", color=colour[l], label=l) for l in labels]
+    if handles:
+        ax.legend(handles=handles, fontsize=8, loc="best")
+    ax.set_title("outcome" if any(r.get("outcome") for r in rows) else "state (no outcome yet)", fontsize=11)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    save(fig, "outcome_map.png")
+
+    # 3. Energy error against wall time.
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    pts = [(number(r.get("wall_s")), number(r.get("energy_error")), r) for r in rows]
+    pts = [(w, e, r) for w, e, r in pts if w is not None and e is not None and w > 0]
+    for w, e, r in pts:
+        ax.scatter([w], [max(e, 1e-17)], color=colour[label_of(r)], s=30)
+        ax.annotate(r["job_id"][:6], (w, max(e, 1e-17)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    if pts:
+        # Log scales where the values span more than a decade.
+        ws = [w for w, _, _ in pts]
+        es = [max(e, 1e-17) for _, e, _ in pts]
+        if max(ws) > 10 * min(ws):
+            ax.set_xscale("log")
+        if max(es) > 10 * min(es):
+            ax.set_yscale("log")
+        else:
+            ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    else:
+        ax.text(0.5, 0.5, "no finished job yet", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel("|E(t_end) - E(0)| / max(|E(0)|, E_kin(0))")
+    ax.set_title("energy error per job", fontsize=11)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    save(fig, "energy_error_vs_wall.png")
+
+    for p in written:
+        print(f"wrote {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
