@@ -248,23 +248,24 @@ class Executor {
     s.action = q.action;
     s.started = monotonic_seconds();
     s.progress0 = s.progress = read_status(dir).progress;
-    s.pid = spawn_sph(args, out);
     nlohmann::json h;
     h["attempt"] = rec.attempts;
     h["command"] = q.action == Action::run ? "run" : "resume";
     h["started"] = iso_now();
     h["host"] = host_name();
+    rec.history.push_back(h);
+    write_record(dir, rec);
+    // Before the child exists: a short run may finish (and write its own status) before
+    // this process would get to it.
+    write_status(dir, "running", rec, "");
+    s.pid = spawn_sph(args, out);
     if (s.pid < 0) {
       const std::string err = std::string("cannot start sph: ") + std::strerror(errno);
-      h["error"] = err;
-      rec.history.push_back(h);
       finish_failed(j, rec, err, -1);
       return;
     }
-    h["pid"] = s.pid;
-    rec.history.push_back(h);
+    rec.history.back()["pid"] = s.pid;
     write_record(dir, rec);
-    write_status(dir, "running", rec, "", s.pid);
     view_.event("start " + j.id + " (" + (q.action == Action::run ? "run" : "resume") + ", attempt " +
                 std::to_string(rec.attempts) + ") " + j.describe());
     slots_.push_back(s);
@@ -322,7 +323,15 @@ class Executor {
     }
     const bool stop_exit = code == 128 + SIGTERM || code == 128 + SIGINT || sig == SIGTERM || sig == SIGINT;
     std::string err;
-    if (code == 0 && status.state == "done") {
+    const bool result_done = [&] {
+      std::ifstream in(dir / "result.json");
+      try {
+        return in && nlohmann::json::parse(in).value("state", "") == "done";
+      } catch (const std::exception&) {
+        return false;
+      }
+    }();
+    if (code == 0 && (status.state == "done" || result_done)) {
       rec.history.back()["state"] = "done";
       write_record(dir, rec);
       write_status(dir, "done", rec, "");
