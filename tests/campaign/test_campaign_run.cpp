@@ -179,12 +179,11 @@ run: {jobs: 2, threads_per_job: 1}
   }
   ASSERT_TRUE(some_checkpoint) << slurp(log);
   kill(pid, SIGSTOP);
-  for (const auto& id : ids) {
-    std::error_code ec;
-    if (!fs::exists(c.job(id) / "status.json", ec)) continue;
-    const auto st = read_json(c.job(id) / "status.json");
-    if (st.value("state", "") == "running" && st.contains("pid")) kill(-st["pid"].get<pid_t>(), SIGKILL);
-  }
+  // Its children (each sph in its own process group) die with it, as in a crash of the node.
+  std::istringstream children(slurp("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
+  int killed = 0;
+  for (pid_t child; children >> child; ++killed) kill(-child, SIGKILL);
+  EXPECT_GT(killed, 0);
   kill(-pid, SIGKILL);
   wait_for(pid);
   int unfinished = 0;
@@ -202,6 +201,7 @@ run: {jobs: 2, threads_per_job: 1}
     for (const auto& h : rec["history"]) resumed += h["command"] == "resume";
   }
   EXPECT_GT(resumed, 0) << again.out;
+  EXPECT_NE(again.out.find("its process is gone (status said running); resuming"), std::string::npos) << again.out;
 }
 
 TEST(CampaignRun, FailingJobsAreMarkedFailedWhileOthersFinish) {
