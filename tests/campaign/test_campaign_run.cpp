@@ -71,6 +71,14 @@ TEST(CampaignRun, RunsStatusExpandReportAndReusesResults) {
   Campaign c("run", kFourJobs);
   const auto ids = c.ids();
   ASSERT_EQ(ids.size(), 4u);
+  // expand: one job per line, id first, then its parameters; the count on stderr.
+  const Result e = run_campaign({"expand", c.grid.string()});
+  EXPECT_EQ(e.status, 0);
+  EXPECT_NE(e.out.find(ids[0] + "  sph.kernel=cubic_spline sph.smoothing.eta=1.2  particles=112"), std::string::npos)
+      << e.out;
+  EXPECT_NE(e.out.find(ids[3] + "  sph.kernel=wendland_c4 sph.smoothing.eta=1.5"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("four: 4 jobs (4 combinations, 0 excluded)"), std::string::npos) << e.out;
+  EXPECT_FALSE(fs::exists(c.results));  // expand writes nothing
   const Result r = c.run();
   ASSERT_EQ(r.status, 0) << r.out;
   for (const auto& id : ids) {
@@ -141,6 +149,20 @@ TEST(CampaignRun, RunsStatusExpandReportAndReusesResults) {
   for (const auto& id : ids) EXPECT_EQ(read_json(c.job(id) / "attempts.json")["attempts"], 1) << id;
   for (const auto& id : ids6) EXPECT_EQ(read_json(c.job(id) / "status.json")["state"], "done");
   EXPECT_EQ(lines(slurp(c.results / "summary.csv")).size(), 7u);
+  // Without matplotlib (a python that cannot import it) the report warns and still writes
+  // the tables.
+  if (matplotlib_available()) {
+    const fs::path shim = c.dir / "python-without-site";
+    write(shim, "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n");
+    fs::permissions(shim, fs::perms::owner_all);
+    fs::remove(c.results / "summary.csv");
+    setenv("ISPH_PYTHON", shim.c_str(), 1);
+    const Result rep = run_campaign({"report", c.grid.string(), "--results", c.results.string()});
+    unsetenv("ISPH_PYTHON");
+    EXPECT_EQ(rep.status, 0) << rep.out;
+    EXPECT_NE(rep.out.find("figures skipped: matplotlib is missing"), std::string::npos) << rep.out;
+    EXPECT_EQ(lines(slurp(c.results / "summary.csv")).size(), 7u);
+  }
   // A changed scene gets new ids; the old folders stay.
   write(c.dir / "scenes" / "tube.yaml", tube(0.01, 0.04));
   const auto changed = c.ids();
