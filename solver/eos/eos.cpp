@@ -10,7 +10,11 @@ eos::PressureSound MaterialEos::evaluate(double rho, double u) const noexcept {
   switch (cfg.type) {
     case EosType::ideal_gas: r = eos::ideal_gas(rho, u, cfg.gamma); break;
     case EosType::murnaghan: r = eos::murnaghan(rho, cfg.rho0, cfg.K, cfg.n); break;
-    case EosType::tillotson: r = eos::PressureSound{0.0, 0.0}; break;  // see eos/tillotson.hpp
+    case EosType::tillotson:
+      r = eos::tillotson(rho, u,
+                         eos::TillotsonParams{cfg.rho0, cfg.A, cfg.B, cfg.a, cfg.b, cfg.alpha, cfg.beta, cfg.u0,
+                                              cfg.u_iv, cfg.u_cv, cfg.rho_min_fraction});
+      break;
   }
   r.cs = std::max(r.cs, cs_floor);
   return r;

@@ -5,6 +5,7 @@
 
 #include "eos/ideal_gas.hpp"
 #include "eos/murnaghan.hpp"
+#include "eos/tillotson.hpp"
 #include "scene/scene.hpp"
 
 namespace isph {

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "integrate/model.hpp"
+#include "physics/plasticity.hpp"
 
 namespace isph {
 
@@ -22,6 +23,8 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
     c.shear_modulus = c.solid ? m.shear_modulus : 0.0;
     c.yield_stress = m.yield_stress;
     mat_.push_back(c);
+    shear_modulus_.push_back(c.shear_modulus);
+    yield_stress_.push_back(c.solid && scene.physics.plasticity == Plasticity::von_mises ? c.yield_stress : 0.0);
   }
   if (scene.domain) {
     Vec<D> lo, hi;
@@ -39,6 +42,7 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
   force_params_.beta = scene.sph.beta;
   force_params_.per = per_;
   force_params_.art_n = scene.sph.artificial_stress_n;
+  force_params_.grad_correction = scene.sph.gradient_correction;
   force_params_.art_w_dp = dispatch_kernel(scene.sph.kernel, [&](auto k) {
     using K = decltype(k);
     return 1.0 / K::template W<D>(1.0 / scene.sph.eta, 1.0);
@@ -122,6 +126,7 @@ void Model<D>::update_smoothing_lengths(State<D>& s) const {
 template <int D>
 void Model<D>::after_step(State<D>& s) const {
   wrap_positions(s);
+  if (groups_.plasticity) physics::plasticity_pass<D>(s.ps, yield_stress_, shear_modulus_);
   update_smoothing_lengths(s);
 }
 

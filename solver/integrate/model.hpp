@@ -64,6 +64,7 @@ class Model {
   FieldGroups groups_;
   std::vector<MaterialEos> eos_;
   std::vector<MaterialConstants> mat_;
+  std::vector<double> shear_modulus_, yield_stress_;  // per material, 0 where not solid
   Periodicity<D> per_;
   Vec<D> domain_min_ = Vec<D>::Zero();
   Octree<D> tree_;

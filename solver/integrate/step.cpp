@@ -8,6 +8,7 @@
 #include "physics/density.hpp"
 #include "physics/force_pass.hpp"
 #include "physics/gravity.hpp"
+#include "physics/strength.hpp"
 #include "physics/xsph.hpp"
 
 namespace isph {
@@ -26,6 +27,12 @@ void Model<D>::build_passes() {
               [this](State<D>& s) { physics::density_summation<D, K>(s.ps, nl_, per_); });
         }));
   add("eos", [this](State<D>& s) { equation_of_state(s); });
+  if (sc.physics.strength) {  // sigma/rho^2 (and R/rho^2) for the force pass
+    if (sc.physics.artificial_stress)
+      add("stress", [eps = sc.sph.artificial_stress_eps](State<D>& s) { physics::stress_pass<D, true>(s.ps, eps); });
+    else
+      add("stress", [](State<D>& s) { physics::stress_pass<D, false>(s.ps, 0.0); });
+  }
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);
         std::function<void(State<D>&)> f;
@@ -37,6 +44,8 @@ void Model<D>::build_passes() {
           f = [this](State<D>& s) { physics::force_pass<D, K, true, true>(s.ps, nl_, force_params_); };
         return f;
       }));
+  if (sc.physics.strength)  // dS/dt from the grad_v the force pass gathered
+    add("stress_rate", [this](State<D>& s) { physics::stress_rate_pass<D>(s.ps, shear_modulus_); });
   if (sc.physics.gravity != GravityMethod::none)  // adds a_grav to the dv the force pass assigned
     add("gravity", [this, g = std::make_shared<physics::GravityPass<D>>(sc, per_)](State<D>& s) {
       (*g)(s.ps, tree_, nl_);
@@ -50,7 +59,10 @@ void Model<D>::build_passes() {
   if (groups_.fixed)
     add("hold_fixed", [](State<D>& s) {
       for (std::size_t i = 0; i < s.ps.n; ++i)
-        if (s.ps.fixed[i]) s.ps.dv[i].setZero();
+        if (s.ps.fixed[i]) {
+          s.ps.dv[i].setZero();
+          if (s.ps.groups.xsph) s.ps.v_xsph[i] = s.ps.v[i];  // no smoothing drift of a clamp
+        }
     });
 }
 

@@ -27,11 +27,19 @@ struct ForceParams {
   double alpha = 1.0, beta = 2.0;  // viscosity
   double art_n = 4.0;              // artificial stress exponent n (Monaghan 2000)
   double art_w_dp = 1.0;           // 1 / W(dp, h) at h = 1, dp = h / eta the mean spacing
+  bool grad_correction = true;     // Strength: first-order corrected grad_v (Randles & Libersky 1996)
   Periodicity<D> per;
 };
 
 // Flags chosen once per run: Strength uses the full stress tensor and gathers the velocity
-// gradient; ArtStress adds Monaghan's (2000) anti-clumping term.
+// gradient; ArtStress adds Monaghan's (2000) anti-clumping term, and its work to du, half to
+// each particle of the pair (-1/2 m_j f^n (R_i + R_j) : (v_ij (x) grad W)), so that the total
+// energy is conserved as for the physical stress.
+// grad_v_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij, times L_i = M_i^-1 with
+// M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij when grad_correction is on (Randles &
+// Libersky 1996, CMAME 139, 375): exact for a linear velocity field, also at free surfaces.
+// It changes only the stress rate, not the momentum equation, so conservation is untouched.
+// Where M_i is nearly singular (fewer than D independent neighbours) the raw sum is kept.
 template <int D, class K, bool Strength, bool ArtStress>
 void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
@@ -49,6 +57,7 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
     const double Pi = p[i] / (rhoi * rhoi);
     Vec<D> acc = Vec<D>::Zero();
     Mat<D> gv = Mat<D>::Zero();
+    Mat<D> gx = Mat<D>::Zero();  // M_i (Strength)
     Mat<D> si;
     if constexpr (Strength) si = ps.sigma_rho2[i];
     double du = 0.0, drho = 0.0, vsig = ci;
@@ -74,11 +83,15 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
         if constexpr (ArtStress) {
           // f = W(r, h) / W(dp, h): the h^-D factors cancel, so evaluate both at h = 1.
           const double f = K::template W<D>(r / h_ij, 1.0) * fp.art_w_dp;
-          sig += std::pow(f, fp.art_n) * (ps.R_art[i] + ps.R_art[j]);
+          const Mat<D> art = std::pow(f, fp.art_n) * (ps.R_art[i] + ps.R_art[j]);
+          sig += art;
+          du -= 0.5 * mj * dv.dot(art * gW);
         }
         acc += mj * (sig * gW);
         du += -mj * dv.dot(si * gW) + 0.5 * mj * pi_ij * dvgW;
-        gv -= (mj / rho[j]) * dv * gW.transpose();
+        const double Vj = mj / rho[j];
+        gv -= Vj * dv * gW.transpose();
+        gx -= Vj * dx * gW.transpose();
       } else {
         const double Pj = p[j] / (rho[j] * rho[j]);
         acc -= mj * (Pi + Pj + pi_ij) * gW;
@@ -92,7 +105,10 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
     ps.drho[i] = drho;
     ps.vsig[i] = vsig;
     ps.n_neighbours[i] = static_cast<std::int32_t>(e - b);
-    if constexpr (Strength) ps.grad_v[i] = gv;
+    if constexpr (Strength) {
+      if (fp.grad_correction && std::abs(gx.determinant()) > 0.05) gv = (gv * gx.inverse()).eval();
+      ps.grad_v[i] = gv;
+    }
   }
 }
 

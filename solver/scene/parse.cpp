@@ -99,6 +99,7 @@ void read_sph(YamlReader r, SphConfig& s) {
   v.get("beta", s.beta, non_negative);
   v.done();
   r.get("xsph", s.xsph, in_closed(0.0, 1.0));
+  r.get("gradient_correction", s.gradient_correction);
   YamlReader a = r.section("artificial_stress");
   a.get("eps", s.artificial_stress_eps, non_negative);
   a.get("n", s.artificial_stress_n, positive);

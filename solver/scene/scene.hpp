@@ -38,6 +38,7 @@ struct SphConfig {
   double xsph = 0.0;
   double artificial_stress_eps = 0.3;  // Monaghan 2000
   double artificial_stress_n = 4.0;
+  bool gradient_correction = true;     // strength: corrected grad_v (Randles & Libersky 1996)
 };
 
 struct GravityConfig {

@@ -1,0 +1,46 @@
+#pragma once
+// Von Mises plasticity by radial return (Wilkins 1964; the OpenSPH form of REFERENCES.md):
+// after each step S is scaled by f = min(Y / sqrt(3 J2), 1), J2 = S:S/2 of the full 3-D
+// deviator (strength.hpp). Chosen over miluphcuda's f = min(Y^2/(3 J2), 1) because it puts
+// a state beyond yield exactly on the yield surface (sqrt(3 J2) = Y afterwards), the
+// consistent return for perfect plasticity; the squared form over-corrects (a state at
+// 2 Y comes back to Y/2) and makes the end stress depend on the step size.
+// Equivalent plastic strain increment of the return: (sqrt(3 J2) - Y) / (3 mu).
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "particles/particle_set.hpp"
+#include "physics/strength.hpp"
+
+namespace isph::physics {
+
+struct ReturnResult {
+  double factor;          // f applied to S
+  double plastic_strain;  // increment of the equivalent plastic strain
+};
+
+// Radial return of one deviator to the yield surface sqrt(3 J2) = Y (Y > 0).
+template <int D>
+inline ReturnResult von_mises_return(Mat<D>& S, double yield, double mu) noexcept {
+  const double s_eq = std::sqrt(3.0 * j2_invariant<D>(S));
+  if (!(s_eq > yield)) return {1.0, 0.0};
+  const double f = yield / s_eq;
+  S *= f;
+  return {f, mu > 0.0 ? (s_eq - yield) / (3.0 * mu) : 0.0};
+}
+
+// After a step: every solid particle of a material with a yield stress. yield[m] = 0 means
+// no yield (a gas, or a material without strength).
+template <int D>
+void plasticity_pass(ParticleSet<D>& ps, const std::vector<double>& yield, const std::vector<double>& shear_modulus) {
+  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const int m = ps.material[i];
+    if (!(yield[m] > 0.0)) continue;
+    ps.plastic_strain[i] += von_mises_return<D>(ps.S[i], yield[m], shear_modulus[m]).plastic_strain;
+  }
+}
+
+}  // namespace isph::physics

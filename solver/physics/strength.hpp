@@ -1,0 +1,81 @@
+#pragma once
+// Elastic strength: the total stress sigma = -p I + S that the force pass uses (as
+// sigma/rho^2), and the deviatoric stress rate by Hooke's law with the Jaumann rate
+// (Benz & Asphaug 1994, Icarus 107, 98, eq. 5; Libersky & Petschek 1991):
+//   dS/dt = 2 mu (eps_dot - 1/3 tr(eps_dot) I) + W S - S W,
+//   eps_dot = (grad_v + grad_v^T)/2, W = (grad_v - grad_v^T)/2, (grad_v)_ab = dv_a/dx_b.
+// The sign of the rotation terms is settled by test_strength (CoRotation): for a rigid
+// rotation v = Omega x, grad_v = W = Omega and S(t) = Q S0 Q^T with dQ/dt = Omega Q gives
+// dS/dt = W S - S W.
+//
+// Plane strain in 2-D (and uniaxial strain in 1-D): the out-of-plane strain rate is zero, the
+// trace in the deviator is the 3-D one (1/3, not 1/D), and S is stored as its in-plane block.
+// The out-of-plane diagonal is implicit: S_zz = -(S_xx + S_yy) in 2-D, S_yy = S_zz = -S_xx/2
+// in 1-D, so the full 3-D S is traceless. Then the longitudinal wave speed is
+// c_L = sqrt((K + 4 mu/3)/rho) in every dimension.
+//
+// Damage (Benz & Asphaug 1994) scales the inputs of total_stress: S by (1 - D) and a tensile
+// p by (1 - D); the pass below is where it enters.
+#include <cstdint>
+#include <vector>
+
+#include "particles/particle_set.hpp"
+#include "physics/artificial_stress.hpp"
+
+namespace isph::physics {
+
+// sigma = -p I + S (in-plane block).
+template <int D>
+inline Mat<D> total_stress(double p, const Mat<D>& S) noexcept {
+  Mat<D> s = S;
+  s.diagonal().array() -= p;
+  return s;
+}
+
+// Second invariant J2 = S:S / 2 of the full 3-D deviator, out-of-plane parts included.
+template <int D>
+inline double j2_invariant(const Mat<D>& S) noexcept {
+  double s2 = S.squaredNorm();
+  if constexpr (D == 2) s2 += S.trace() * S.trace();  // S_zz^2
+  if constexpr (D == 1) s2 += 0.5 * S(0, 0) * S(0, 0);  // S_yy^2 + S_zz^2
+  return 0.5 * s2;
+}
+
+// Hooke's law with the Jaumann rate (Benz & Asphaug 1994, eq. 5), symmetric by construction.
+template <int D>
+inline Mat<D> deviatoric_stress_rate(const Mat<D>& grad_v, const Mat<D>& S, double mu) noexcept {
+  const Mat<D> eps = 0.5 * (grad_v + grad_v.transpose());
+  const Mat<D> W = 0.5 * (grad_v - grad_v.transpose());
+  Mat<D> dS = 2.0 * mu * eps;
+  dS.diagonal().array() -= (2.0 / 3.0) * mu * eps.trace();
+  dS += W * S - S * W;
+  dS = 0.5 * (dS + dS.transpose()).eval();  // round-off only: the exact sum is symmetric
+  if constexpr (D == 3) dS.diagonal().array() -= dS.trace() / 3.0;  // round-off only
+  return dS;
+}
+
+// Before the force pass: sigma/rho^2 per particle and, with ArtStress, Monaghan's (2000)
+// artificial stress R/rho^2 (Gray, Monaghan & Swift 2001, eq. 2.13) with factor eps.
+template <int D, bool ArtStress>
+void stress_pass(ParticleSet<D>& ps, double art_eps) {
+  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double inv_rho2 = 1.0 / (ps.rho[i] * ps.rho[i]);
+    const Mat<D> sigma = total_stress<D>(ps.p[i], ps.S[i]);
+    ps.sigma_rho2[i] = sigma * inv_rho2;
+    if constexpr (ArtStress) ps.R_art[i] = artificial_stress<D>(sigma, art_eps) * inv_rho2;
+  }
+}
+
+// After the force pass (which gathered grad_v): dS/dt per particle, mu per material
+// (0 for a gas, whose S then stays 0).
+template <int D>
+void stress_rate_pass(ParticleSet<D>& ps, const std::vector<double>& shear_modulus) {
+  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    ps.dS[i] = deviatoric_stress_rate<D>(ps.grad_v[i], ps.S[i], shear_modulus[ps.material[i]]);
+}
+
+}  // namespace isph::physics
