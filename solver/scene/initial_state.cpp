@@ -1,4 +1,5 @@
 #include "scene/initial_state.hpp"
+#include "scene/cantilever_mode.hpp"
 
 #include <cmath>
 
@@ -136,6 +137,12 @@ State<D> make_initial_state(const Scene& scene, const FieldGroups& groups) {
       for (int a = 0; a < D; ++a) {
         ps.x[i][a] = pr[a] + pl.position[a];
         ps.v[i][a] = pl.velocity[a];
+      }
+      if (b.cantilever_mode && D >= 2) {
+        const auto& e = scene.materials[bb.region_material[0]].eos;
+        const double K = e.type == EosType::tillotson ? e.A : e.K;
+        ps.v[i][1] += cantilever_mode_velocity(bb.points[k][0] - b.shape.min[0], b.shape.max[0] - b.shape.min[0],
+                                               b.cantilever_mode->kL, b.cantilever_mode->V_f, std::sqrt(K / e.rho0));
       }
       const double rho = bb.info.regions[r].density, m = bb.region_mass[r];
       ps.id[i] = static_cast<std::int64_t>(i);

@@ -266,6 +266,18 @@ BodyConfig read_body(YamlReader& r, const Scene& sc) {
   st.done();
   r.get("flaws", b.flaws);
   r.get("fixed", b.fixed);
+  if (r.has("cantilever_mode")) {
+    YamlReader cm = r.section("cantilever_mode");
+    CantileverModeConfig c;
+    cm.get("kL", c.kL, positive);
+    cm.get("V_f", c.V_f, non_negative);
+    cm.done();
+    if (b.shape.type != ShapeType::box)
+      cm.fail_here("cantilever_mode needs a box shape (the plate), got another shape");
+    if (sc.materials[sc.material_index(b.material)].eos.type == EosType::ideal_gas)
+      cm.fail_here("cantilever_mode needs a solid material (murnaghan or tillotson), got an ideal gas");
+    b.cantilever_mode = c;
+  }
   r.done();
   if (sc.materials[sc.material_index(b.material)].eos.type == EosType::ideal_gas) {
     if (!b.state.density && !b.state.pressure)

@@ -116,6 +116,12 @@ struct StateConfig {
   double specific_energy = 0.0;
 };
 
+// Initial transverse velocity of a cantilever's first mode (scene/cantilever_mode.hpp).
+struct CantileverModeConfig {
+  double kL = 1.875;
+  double V_f = 0.01;
+};
+
 struct BodyConfig {
   std::string name;
   std::string material;
@@ -130,6 +136,7 @@ struct BodyConfig {
   StateConfig state;
   bool flaws = true;
   bool fixed = false;
+  std::optional<CantileverModeConfig> cantilever_mode;  // box only: v_y(x) added, x from the box's min
 };
 
 struct ImpactConfig {
