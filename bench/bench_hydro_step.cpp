@@ -1,6 +1,8 @@
-// Cost of one time step for a 3-D hydro box (periodic, uniform gas with small random
-// velocities): particle updates per second, mean neighbours and bytes per particle, at
-// N ~ 1e4, 1e5, 1e6 and 1 or 2 threads.  Build: cmake --build build --target benchmarks.
+// Cost of one time step for a 3-D box (periodic, small random velocities): particle
+// updates per second, time per particle step, mean neighbours and bytes per particle, at
+// N ~ 1e4, 1e5, 1e6 and 1 or 2 threads. Hydro (ideal gas) against strength (a Murnaghan solid
+// with shear modulus: S, its rate, grad_v and sigma/rho^2 allocated, stress passes run), and
+// strength with von Mises plasticity and artificial stress (R_art, plastic_strain).  Build: cmake --build build --target benchmarks.
 // Run: build/bin/bench_hydro_step (or --benchmark_filter=BM_HydroStep/22/1).
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -26,18 +28,20 @@ std::string box_scene(int n_side, const std::string& physics) {
          "time: {end: 1.0}\n"
          "materials:\n"
          "  - {name: gas, eos: {type: ideal_gas, gamma: 1.4}}\n"
-         "  - {name: rock, eos: {type: murnaghan, rho0: 1000, K: 1.0e7, n: 4.0}, shear_modulus: 5.0e6}\n"
+         "  - {name: rock, eos: {type: murnaghan, rho0: 1000, K: 1.0e7, n: 4.0}, shear_modulus: 5.0e6, yield_stress: 1.0e9}\n"
          "bodies:\n"
          "  - {name: box, material: @MAT@, shape: {type: box, min: [0, 0, 0], max: [1, 1, 1]}, spacing: " +
          std::string(spacing) + ", state: {density: 1000.0, specific_energy: 1.0e4}}\n"
          "domain: {min: [0, 0, 0], max: [1, 1, 1], periodic: [true, true, true]}\n";
 }
 
-void run_bench(benchmark::State& st, bool strength) {
+void run_bench(benchmark::State& st, bool strength, bool full = false) {
   const int n_side = static_cast<int>(st.range(0));
   const int threads = static_cast<int>(st.range(1));
   omp_set_num_threads(threads);
-  std::string text = box_scene(n_side, strength ? "physics: {strength: true}\n" : "");
+  std::string text = box_scene(n_side, !strength ? ""
+                                       : full   ? "physics: {strength: true, plasticity: von_mises, artificial_stress: true}\n"
+                                                : "physics: {strength: true}\n");
   text.replace(text.find("@MAT@"), 5, strength ? "rock" : "gas");
   const Scene sc = parse_scene_text(text, "bench.yaml");
   Model<3> model(sc);
@@ -60,17 +64,21 @@ void run_bench(benchmark::State& st, bool strength) {
   st.counters["neighbours"] = nb / n;
   st.counters["bytes_per_particle"] = double(s.ps.bytes() + model.neighbours().bytes()) / n;
   st.counters["updates_per_s"] = benchmark::Counter(n * steps, benchmark::Counter::kIsRate);
+  st.counters["s_per_particle_step"] =
+      benchmark::Counter(n * steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["updates_per_s_per_thread"] =
       benchmark::Counter(n * steps / threads, benchmark::Counter::kIsRate);
 }
 
 void BM_HydroStep(benchmark::State& st) { run_bench(st, false); }
 void BM_StrengthStep(benchmark::State& st) { run_bench(st, true); }
+void BM_StrengthPlasticArtStep(benchmark::State& st) { run_bench(st, true, true); }
 
 }  // namespace
 
 // One "update" = one particle advanced by one full step (two derivative evaluations).
 BENCHMARK(BM_HydroStep)->ArgsProduct({{22, 46, 100}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_StrengthStep)->ArgsProduct({{22, 46}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_StrengthPlasticArtStep)->ArgsProduct({{22, 46}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 BENCHMARK_MAIN();

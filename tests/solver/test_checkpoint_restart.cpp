@@ -99,6 +99,20 @@ bodies:
      position: [0.0185, 0.003, 0], velocity: [-300, 0, 0], state: {density: 2700}}
 )",
      30, 11},
+    {"strength_2d_clamped_plate_uncorrected", R"(scene: plate
+dimensions: 2
+physics: {strength: true, artificial_stress: true}
+sph: {kernel: wendland_c4, density: continuity, gradient_correction: false}
+time: {end: 1.0}
+materials:
+  - {name: plate, eos: {type: murnaghan, rho0: 1000, K: 3.25e6, n: 1}, shear_modulus: 7.16e5}
+bodies:
+  - {name: clamp, material: plate, shape: {type: box, min: [-0.02, -0.01, 0], max: [0, 0.01, 0]},
+     spacing: 5.0e-3, state: {density: 1000}, fixed: true}
+  - {name: plate, material: plate, shape: {type: box, min: [0, -0.01, 0], max: [0.2, 0.01, 0]},
+     spacing: 5.0e-3, state: {density: 1000}, cantilever_mode: {kL: 1.875, V_f: 0.01}}
+)",
+     40, 21},
     // {"damage_2d_grady_kipp", ...},   with physics.damage: grady_kipp and weibull flaws
     // {"gravity_3d_barnes_hut", ...},  with physics.gravity: barnes_hut
 };

@@ -118,8 +118,25 @@ TEST(RubberRings, WithArtificialStressReboundAndSeparateWhole) {
   EXPECT_GT(o.gap, 0.25);
 }
 
-// What happens without the correction, at the same resolution (printed; see README).
-TEST(RubberRings, WithoutArtificialStress) {
+// Without the correction, same resolution and time: the rings do not come apart. The
+// tensile instability makes the particles of the contact zone attract across it (Monaghan
+// 2000, sec. 1), so the rings stick: at t = 150 their centre-of-mass velocities are ~0
+// (measured +/-0.0005) and the gap is below one spacing, where the corrected run has
+// rebounded at -/+0.042 and is 0.7 apart. At this coarse spacing each ring still holds
+// together (one group); the paper's 0.075, where Monaghan reports break-up, is the
+// DISABLED_ test below (not run for this commit).
+TEST(RubberRings, WithoutArtificialStressTheyStick) {
   const RingsOutcome o = collide(false, 0.25, 4.25, 150.0);
   report("rings, no artificial stress", o);
+  EXPECT_GT(o.v_left, -0.25 * 0.059);  // no rebound
+  EXPECT_LT(o.v_right, 0.25 * 0.059);
+  EXPECT_LT(o.gap, 0.25);
+}
+
+// The paper's spacing and gap (about 7800 particles; tens of CPU minutes).
+TEST(RubberRings, DISABLED_PaperResolution) {
+  for (bool art : {true, false}) {
+    const RingsOutcome o = collide(art, 0.075, 5.0, 200.0);
+    report(art ? "rings 0.075, artificial stress" : "rings 0.075, no artificial stress", o);
+  }
 }
