@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/error.hpp"
 #include "scene/cantilever_mode.hpp"
 #include "sim_helpers.hpp"
 
@@ -141,4 +142,32 @@ TEST(OscillatingPlate, DISABLED_ResolutionScan) {
     std::snprintf(what, sizeof what, "H/dx=%d art=%d corr=%d %s eta=%.2f", n, art, corr, kernel, eta);
     report(what, r);
   }
+}
+
+// The scene key: only on a box of a solid, with known sub-keys.
+TEST(OscillatingPlate, CantileverModeKeyIsValidated) {
+  auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      parse_scene_text(yaml, "plate.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string head = "scene: p\ndimensions: 2\ntime: {end: 1}\nmaterials:\n"
+                           "  - {name: m, eos: {type: murnaghan, rho0: 1000, K: 1.0e6}}\n"
+                           "  - {name: g, eos: {type: ideal_gas}}\nbodies:\n";
+  const std::string box = "shape: {type: box, min: [0, 0, 0], max: [0.2, 0.02, 0]}, spacing: 0.005";
+  EXPECT_EQ(error_of(head + "  - {name: b, material: m, " + box + ", cantilever_mode: {kL: 1.875, V_f: 0.01}}\n"), "");
+  EXPECT_NE(error_of(head + "  - {name: b, material: m, shape: {type: sphere, radius: 0.1}, spacing: 0.01,"
+                            " cantilever_mode: {}}\n")
+                .find("needs a box shape"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "  - {name: b, material: g, " + box + ", state: {density: 1}, cantilever_mode: {}}\n")
+                .find("solid material"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "  - {name: b, material: m, " + box + ", cantilever_mode: {kl: 1.875}}\n")
+                .find("plate.yaml:8: bodies[0].cantilever_mode.kl: unknown key"),
+            std::string::npos)
+      << error_of(head + "  - {name: b, material: m, " + box + ", cantilever_mode: {kl: 1.875}}\n");
 }
