@@ -112,10 +112,11 @@ TEST(OscillatingPlate, ThinPlateTheoryValue) {
 
 // CI resolution: H/dx = 5 (270 particles, about 10 s of CPU). Measured with the corrected
 // gradient and artificial stress (the defaults): period error +36 % at H/dx = 4, +27 % at 5,
-// +17 % at 8, about first order in dx (e ~ 1.55 dx/H - 0.03: the stress of the surface
-// rows, whose kernel is cut by the free surface, is the dominant error), so the 5 %
-// needs H/dx ~ 20 (the DISABLED_ scan). The bound is the measured +27 % with 3 points margin,
-// and the sign: the SPH plate is softer than thin-plate theory and converges from above.
+// +17 % at 8, +13.8 % at 10. The error is set by h/H (at H/dx = 5, eta = 1.0, 1.2, 1.5 give
+// +20, +27, +35 %): the surface rows, whose kernels the free surface cuts, carry less bending
+// stress. The 5 % needs H/dx of order 30 (the DISABLED_ scan). The bound is the
+// measured +27 % with 3 points margin, and the sign: the SPH plate is softer than thin-plate
+// theory and converges from above.
 TEST(OscillatingPlate, CoarsePeriod) {
   const PlateResult r = oscillate(5, true, true);
   report("plate H/dx=5", r);
