@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 #include "sim_helpers.hpp"
@@ -133,10 +134,17 @@ TEST(RubberRings, WithoutArtificialStressTheyStick) {
   EXPECT_LT(o.gap, 0.25);
 }
 
-// The paper's spacing and gap (about 7800 particles; tens of CPU minutes).
+// The paper's spacing and gap (about 7800 particles; tens of CPU minutes). Spacing, centre
+// distance and end time from ISPH_RINGS="dx x end" (default "0.075 5 200").
 TEST(RubberRings, DISABLED_PaperResolution) {
-  for (bool art : {true, false}) {
-    const RingsOutcome o = collide(art, 0.075, 5.0, 200.0);
-    report(art ? "rings 0.075, artificial stress" : "rings 0.075, no artificial stress", o);
+  double dx = 0.075, x = 5.0, end = 200.0;
+  if (const char* env = std::getenv("ISPH_RINGS")) {
+    ASSERT_EQ(std::sscanf(env, "%lf %lf %lf", &dx, &x, &end), 3);
+  }
+  for (bool art : {false, true}) {
+    const RingsOutcome o = collide(art, dx, x, end);
+    char what[96];
+    std::snprintf(what, sizeof what, "rings dx=%g, %s", dx, art ? "artificial stress" : "no artificial stress");
+    report(what, o);
   }
 }
