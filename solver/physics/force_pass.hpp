@@ -39,7 +39,8 @@ struct ForceParams {
 // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij when grad_correction is on (Randles &
 // Libersky 1996, CMAME 139, 375): exact for a linear velocity field, also at free surfaces.
 // It changes only the stress rate, not the momentum equation, so conservation is untouched.
-// Where M_i is nearly singular (fewer than D independent neighbours) the raw sum is kept.
+// Where M_i is nearly singular (|det M_i| <= 0.05; it is 1 in the bulk, about 0.5 at a flat
+// surface, 0 with fewer than D independent neighbours) the raw sum is kept.
 template <int D, class K, bool Strength, bool ArtStress>
 void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
