@@ -124,8 +124,8 @@ TEST(RubberRings, WithArtificialStressReboundAndSeparateWhole) {
 // 2000, sec. 1), so the rings stick: at t = 150 their centre-of-mass velocities are ~0
 // (measured +/-0.0005) and the gap is below one spacing, where the corrected run has
 // rebounded at -/+0.042 and is 0.7 apart. At this coarse spacing each ring still holds
-// together (one group); the paper's 0.075, where Monaghan reports break-up, is the
-// DISABLED_ test below (not run for this commit).
+// together (one group). At spacing 0.15 (DISABLED_ test, ISPH_RINGS="0.15 4.25 150") each
+// ring also breaks in two (911 + 77 particles) without it and stays whole with it.
 TEST(RubberRings, WithoutArtificialStressTheyStick) {
   const RingsOutcome o = collide(false, 0.25, 4.25, 150.0);
   report("rings, no artificial stress", o);
