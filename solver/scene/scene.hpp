@@ -41,6 +41,7 @@ struct SphConfig {
   // Neighbour census (guard rail): bounds on the neighbour count, 0 = from the kernel's
   // expected count (min a tenth of it, max five times), checked every check_every steps.
   long neighbours_min = 0, neighbours_max = 0, neighbours_check_every = 100;
+  bool gradient_correction = true;     // strength: corrected grad_v (Randles & Libersky 1996)
 };
 
 struct GravityConfig {
@@ -120,6 +121,12 @@ struct StateConfig {
   double specific_energy = 0.0;
 };
 
+// Initial transverse velocity of a cantilever's first mode (scene/cantilever_mode.hpp).
+struct CantileverModeConfig {
+  double kL = 1.875;
+  double V_f = 0.01;
+};
+
 struct BodyConfig {
   std::string name;
   std::string material;
@@ -134,6 +141,7 @@ struct BodyConfig {
   StateConfig state;
   bool flaws = true;
   bool fixed = false;
+  std::optional<CantileverModeConfig> cantilever_mode;  // box only: v_y(x) added, x from the box's min
 };
 
 struct ImpactConfig {
