@@ -134,9 +134,13 @@ State<D> make_initial_state(const Scene& scene, const FieldGroups& groups) {
     for (std::size_t k = 0; k < bb.points.size(); ++k) {
       const int r = bb.region[k];
       const auto pr = rotate_xyz(bb.points[k], pl.rotation_deg);
+      // Rigid spin about the body's centre: v = v_body + w x r.
+      const auto& w = b.angular_velocity;
+      const std::array<double, 3> spin{w[1] * pr[2] - w[2] * pr[1], w[2] * pr[0] - w[0] * pr[2],
+                                       w[0] * pr[1] - w[1] * pr[0]};
       for (int a = 0; a < D; ++a) {
         ps.x[i][a] = pr[a] + pl.position[a];
-        ps.v[i][a] = pl.velocity[a];
+        ps.v[i][a] = pl.velocity[a] + spin[a];
       }
       if (b.cantilever_mode && D >= 2) {
         const auto& e = scene.materials[bb.region_material[0]].eos;

@@ -248,6 +248,11 @@ BodyConfig read_body(YamlReader& r, const Scene& sc) {
     r.fail("rotation_deg", "a 2-D body turns about z only: expected [0, 0, angle], got " + fmt(b.rotation_deg, 3));
   r.get("position", b.position);
   r.get("velocity", b.velocity);
+  r.get("angular_velocity", b.angular_velocity);
+  if (r.dimensions() == 1 && b.angular_velocity != std::array<double, 3>{})
+    r.fail("angular_velocity", "a 1-D body cannot spin: expected [0, 0, 0], got " + fmt(b.angular_velocity, 3));
+  if (r.dimensions() == 2 && (b.angular_velocity[0] != 0.0 || b.angular_velocity[1] != 0.0))
+    r.fail("angular_velocity", "a 2-D body spins about z only: expected [0, 0, w], got " + fmt(b.angular_velocity, 3));
   const bool by_spacing = r.has("spacing"), by_count = r.has("particles");
   if (by_spacing && by_count) r.fail("particles", "expected either spacing or particles, got both");
   if (!by_spacing && !by_count) r.fail_here("expected spacing or particles, got neither");

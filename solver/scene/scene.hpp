@@ -134,6 +134,7 @@ struct BodyConfig {
   std::array<double, 3> rotation_deg{};
   std::array<double, 3> position{};
   std::array<double, 3> velocity{};
+  std::array<double, 3> angular_velocity{};  // rad/s: rigid spin about the body's centre (z only in 2-D)
   double spacing = 0.0;          // lattice spacing, or
   long particles = 0;            // a target particle count for the whole body
   LatticeType lattice = LatticeType::cubic;

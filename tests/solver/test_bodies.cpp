@@ -252,3 +252,37 @@ TEST(BodiesSettle, RelaxesEachBodyAloneAndKeepsPlacementAndVelocities) {
   for (std::size_t k = 0; k < ra.size(); ++k) worst = std::max(worst, (ra[k] - rb[k]).norm());
   EXPECT_LT(worst, 1e-9);
 }
+
+// A body's angular_velocity is a rigid spin about its centre: v = w x r, so a disc of radius
+// R spins with angular momentum close to I w = M R^2 w / 2 and no net momentum; a 2-D body
+// spins about z only.
+TEST(BodiesSpin, AngularVelocityIsARigidSpinAboutTheBodyCentre) {
+  const char* yaml = R"(scene: spin
+dimensions: 2
+time: {end: 1.0e-3}
+materials:
+  - {name: rock, eos: {type: murnaghan, rho0: 1000, K: 1.0e6, n: 4}}
+bodies:
+  - {name: disc, material: rock, shape: {type: sphere, radius: 0.05}, spacing: 0.002, position: [1, 2, 0],
+     velocity: [3, 0, 0], angular_velocity: [0, 0, 10]}
+)";
+  const Scene sc = parse_scene_text(yaml, "spin.yaml");
+  Model<2> model(sc);
+  const State<2> s = make_initial_state<2>(sc, model.field_groups());
+  double M = 0.0, Lz = 0.0;
+  Vec<2> P = Vec<2>::Zero();
+  for (std::size_t i = 0; i < s.ps.n; ++i) {
+    const Vec<2> r = s.ps.x[i] - Vec<2>(1, 2);
+    const Vec<2> u = s.ps.v[i] - Vec<2>(3, 0);
+    EXPECT_NEAR(u[0], -10.0 * r[1], 1e-12);
+    EXPECT_NEAR(u[1], 10.0 * r[0], 1e-12);
+    M += s.ps.m[i];
+    P += s.ps.m[i] * u;
+    Lz += s.ps.m[i] * (r[0] * u[1] - r[1] * u[0]);
+  }
+  EXPECT_LT(P.norm(), 1e-12 * M);
+  EXPECT_NEAR(Lz / (0.5 * M * 0.05 * 0.05 * 10.0), 1.0, 0.01);
+  std::string bad = yaml;
+  bad.replace(bad.find("[0, 0, 10]"), 10, "[1, 0, 10]");
+  EXPECT_THROW(parse_scene_text(bad, "spin.yaml"), InputError);
+}
