@@ -149,7 +149,25 @@ void read_run(YamlReader r, RunSettings& run) {
   r.done();
 }
 
+void read_report(YamlReader r, ReportSettings& rep) {
+  r.get("verification", rep.verification);
+  r.get("stability", rep.stability);
+  r.done();
+}
+
 }  // namespace
+
+std::vector<std::string> Grid::zip_partners(const std::string& path) const {
+  std::vector<std::string> out;
+  for (const auto& f : factors) {
+    bool here = false;
+    for (const auto& a : f.axes) here = here || a.path == path;
+    if (!here) continue;
+    for (const auto& a : f.axes)
+      if (a.path != path) out.push_back(a.path);
+  }
+  return out;
+}
 
 std::vector<std::string> Grid::axis_paths() const {
   std::vector<std::string> out;
@@ -341,6 +359,7 @@ Grid parse_grid_text(const std::string& text, const std::string& file) {
     }
   }
   read_run(r.section("run"), g.run);
+  read_report(r.section("report"), g.report);
   if (r.has("analysis")) {
     g.analysis = g.root["analysis"];
     if (!g.analysis.IsMap()) fail_at(file, g.analysis, "analysis", "expected a mapping (as a scene's analysis), got " + yaml_describe(g.analysis));

@@ -8,6 +8,8 @@
 //   exclude: [{PATH: value, PATH: value}]           combinations matching every pair are skipped
 //   run: {jobs, threads_per_job, max_wall_per_job, retries}
 //   analysis: {...}                 merged into every job's `analysis`
+//   report: {verification, stability}   extra tables of `campaign report` (booleans, default
+//                                   false): verification.csv (convergence orders), stability.csv
 //
 // A dotted path walks the scene's mappings; in a list (bodies, materials) a segment names
 // the item by its `name` (a library material without one by its `library`). Missing
@@ -53,6 +55,12 @@ struct RunSettings {
   int retries = 0;
 };
 
+// Optional products of `campaign report` (campaign/report.hpp).
+struct ReportSettings {
+  bool verification = false;     // verification.csv + error_vs_runtime.png
+  bool stability = false;        // stability.csv + stability_energy_vs_wall.png
+};
+
 struct Grid {
   std::string file;              // the grid file as given
   std::string name;              // `campaign`
@@ -64,11 +72,14 @@ struct Grid {
   std::vector<Factor> factors;   // matrix axes in file order, then zip groups
   std::vector<Exclusion> exclude;
   RunSettings run;
+  ReportSettings report;
   YAML::Node analysis;           // undefined when absent
   int matrix_line = 0;
 
   // Every axis's dotted path, in factor order (the matrix columns of summary.csv).
   std::vector<std::string> axis_paths() const;
+  // The axes zipped with `path` (same zip group, not itself); empty for a matrix axis.
+  std::vector<std::string> zip_partners(const std::string& path) const;
 };
 
 struct Job {

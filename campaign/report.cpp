@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -126,6 +127,183 @@ void append_row(std::string& out, const std::vector<std::string>& row) {
   out += '\n';
 }
 
+
+// Reference figures a job's result.json may hold besides error_l1 and the *_l1/_l2/_linf
+// norms (solver/analysis/reference.cpp), in the order verification.csv lists them.
+const std::vector<std::string>& other_reference_keys() {
+  static const std::vector<std::string> k{"shock_radius_error", "peak_density_ratio", "orbit_position_error",
+                                          "orbit_speed_error", "potential_energy_error"};
+  return k;
+}
+
+std::string last_segment(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+// An axis that sets the resolution (space or time) of a series; its zip partners go with it.
+bool resolution_axis(const Grid& g, const std::string& path) {
+  auto own = [](const std::string& p) {
+    const std::string s = last_segment(p);
+    return s == "spacing" || s == "particles" || s == "force_factor";
+  };
+  if (own(path)) return true;
+  for (const auto& q : g.zip_partners(path))
+    if (own(q)) return true;
+  return false;
+}
+
+double number_or_nan(const nlohmann::json& r, const char* key) {
+  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : std::nan("");
+}
+
+// Least-squares slope of y against x.
+double ls_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+  }
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - sx / n) * (x[i] - sx / n);
+    sxy += (x[i] - sx / n) * (y[i] - sy / n);
+  }
+  return sxx > 0 ? sxy / sxx : std::nan("");
+}
+
+struct JobData {
+  const Job* job;
+  nlohmann::json result;
+  std::string state;
+  std::string status_error;  // status.json's error (a job killed before its result.json)
+};
+
+// verification.csv: one row per job, grouped into series (jobs that differ only in their
+// resolution axes), each series ordered by particles then steps, with the fitted order of
+// error_l1: error ~ N^(-order/D) (h ~ N^(-1/D)) when the particle counts differ, else
+// error ~ steps^(-order) (a time-step sweep at fixed resolution: dt ~ 1/steps).
+std::string verification_csv(const Grid& g, const std::vector<JobData>& jd) {
+  std::vector<std::string> axes = g.axis_paths(), key_axes;
+  for (const auto& a : axes)
+    if (!resolution_axis(g, a)) key_axes.push_back(a);
+  std::set<std::string> norms;
+  std::vector<std::string> others;
+  bool any_l1 = false;
+  for (const auto& d : jd)
+    for (const auto& [k, v] : d.result.items()) {
+      if (!v.is_number()) continue;
+      any_l1 = any_l1 || k == "error_l1";
+      if (is_reference_norm(k)) norms.insert(k);
+    }
+  for (const auto& k : other_reference_keys())
+    for (const auto& d : jd)
+      if (d.result.contains(k) && d.result[k].is_number()) {
+        others.push_back(k);
+        break;
+      }
+  std::vector<std::string> ref_cols;
+  if (any_l1) ref_cols.push_back("error_l1");
+  ref_cols.insert(ref_cols.end(), norms.begin(), norms.end());
+  ref_cols.insert(ref_cols.end(), others.begin(), others.end());
+
+  // Series in order of first appearance.
+  std::vector<std::string> series_names;
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t k = 0; k < jd.size(); ++k) {
+    std::string name;
+    for (const auto& a : key_axes) name += (name.empty() ? "" : " ") + a + "=" + jd[k].job->param(a);
+    if (name.empty()) name = "all";
+    auto it = std::find(series_names.begin(), series_names.end(), name);
+    if (it == series_names.end()) {
+      series_names.push_back(name);
+      members.emplace_back();
+      it = series_names.end() - 1;
+    }
+    members[static_cast<std::size_t>(it - series_names.begin())].push_back(k);
+  }
+  auto particles = [&](std::size_t k) {
+    const double p = number_or_nan(jd[k].result, "particles");
+    return std::isfinite(p) ? p : double(jd[k].job->particles);
+  };
+  auto steps = [&](std::size_t k) {
+    const double s = number_or_nan(jd[k].result, "steps");
+    return std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
+  };
+
+  std::vector<std::string> cols{"case", "job_id", "state"};
+  cols.insert(cols.end(), axes.begin(), axes.end());
+  for (const char* c : {"particles", "mean_h", "wall_s", "steps", "energy_error"}) cols.push_back(c);
+  cols.insert(cols.end(), ref_cols.begin(), ref_cols.end());
+  cols.push_back("series");
+  cols.push_back("order");
+  std::string csv;
+  append_row(csv, cols);
+  for (std::size_t s = 0; s < members.size(); ++s) {
+    auto& m = members[s];
+    std::stable_sort(m.begin(), m.end(), [&](std::size_t a, std::size_t b) {
+      return particles(a) != particles(b) ? particles(a) < particles(b) : steps(a) < steps(b);
+    });
+    std::vector<std::size_t> fit;  // finished jobs with a positive error
+    for (std::size_t k : m) {
+      const double e = number_or_nan(jd[k].result, "error_l1");
+      if (jd[k].state == "done" && std::isfinite(e) && e > 0) fit.push_back(k);
+    }
+    bool by_particles = false;
+    for (std::size_t k : fit) by_particles = by_particles || particles(k) != particles(fit.front());
+    std::vector<double> x, y;
+    for (std::size_t k : fit) {
+      const double d = std::max(1, jd[k].job->dimensions);
+      x.push_back(by_particles ? std::log(particles(k)) / d : std::log(steps(k)));
+      y.push_back(std::log(number_or_nan(jd[k].result, "error_l1")));
+    }
+    const double slope = x.size() >= 2 ? ls_slope(x, y) : std::nan("");
+    const std::string order = std::isfinite(slope) ? number_text(-slope) : "";
+    for (std::size_t k : m) {
+      const auto& r = jd[k].result;
+      std::vector<std::string> row{g.name, jd[k].job->id, jd[k].state};
+      for (const auto& a : axes) row.push_back(jd[k].job->param(a));
+      row.push_back(r.contains("particles") ? cell(r["particles"]) : std::to_string(jd[k].job->particles));
+      for (const char* c : {"mean_h", "wall_s", "steps", "energy_error"}) row.push_back(r.contains(c) ? cell(r[c]) : "");
+      for (const auto& c : ref_cols) row.push_back(r.contains(c) ? cell(r[c]) : "");
+      row.push_back(series_names[s]);
+      row.push_back(order);
+      append_row(csv, row);
+    }
+  }
+  return csv;
+}
+
+// stability.csv: one row per job; outcome `stable` for a finished run, `stopped: ERROR` for
+// a failed or interrupted one, the state for a job not run yet.
+std::string stability_csv(const Grid& g, const std::vector<JobData>& jd) {
+  const auto axes = g.axis_paths();
+  std::vector<std::string> cols{"case", "job_id"};
+  cols.insert(cols.end(), axes.begin(), axes.end());
+  for (const char* c : {"outcome", "steps", "dt_min", "energy_error", "momentum_error", "wall_s"}) cols.push_back(c);
+  std::string csv;
+  append_row(csv, cols);
+  for (const auto& d : jd) {
+    const auto& r = d.result;
+    std::vector<std::string> row{d.job->scene_name, d.job->id};
+    for (const auto& a : axes) row.push_back(d.job->param(a));
+    std::string outcome = d.state;
+    if (d.state == "done") {
+      outcome = "stable";
+    } else if (d.state == "failed" || d.state == "interrupted") {
+      std::string err = r.contains("error") && r["error"].is_string() ? r["error"].get<std::string>() : "";
+      if (err.empty()) err = d.status_error;
+      outcome = "stopped: " + (err.empty() ? d.state : err);
+    }
+    row.push_back(outcome);
+    for (const char* c : {"steps", "dt_min", "energy_error", "momentum_error", "wall_s"})
+      row.push_back(r.contains(c) ? cell(r[c]) : "");
+    append_row(csv, row);
+  }
+  return csv;
+}
+
 }  // namespace
 
 const std::vector<std::string>& summary_columns() {
@@ -178,7 +356,7 @@ ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store
 
   // ---- summary.csv ---------------------------------------------------------------------
   std::vector<nlohmann::json> results;
-  std::vector<std::string> states;
+  std::vector<std::string> states, status_errors;
   std::set<std::string> norms;
   bool any_l1 = false;
   for (const Job& j : ex.jobs) {
@@ -192,6 +370,7 @@ ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store
     results.push_back(r);
     const JobStatus st = read_status(dir);
     states.push_back(fs::is_directory(dir, ec) ? st.state : "pending");
+    status_errors.push_back(st.error);
   }
   std::vector<std::string> cols = summary_columns();
   if (any_l1) cols.push_back("error_l1");
@@ -222,6 +401,18 @@ ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store
   }
   rr.summary = store.root / "summary.csv";
   write_text_atomic(rr.summary, csv);
+
+  // ---- verification.csv, stability.csv (grid key `report`) ---------------------------------
+  std::vector<JobData> jd;
+  for (std::size_t k = 0; k < ex.jobs.size(); ++k) jd.push_back({&ex.jobs[k], results[k], states[k], status_errors[k]});
+  if (g.report.verification) {
+    rr.verification = store.root / "verification.csv";
+    write_text_atomic(rr.verification, verification_csv(g, jd));
+  }
+  if (g.report.stability) {
+    rr.stability = store.root / "stability.csv";
+    write_text_atomic(rr.stability, stability_csv(g, jd));
+  }
 
   // ---- fragments.csv -------------------------------------------------------------------
   std::vector<std::string> fcols;  // union, in order of first appearance
@@ -273,6 +464,14 @@ ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store
       const fs::path log = store.root / ".figures.log";
       std::vector<std::string> args{find_python(), script, rr.summary.string(), store.root.string(), "--axes"};
       for (const auto& a : axes) args.push_back(a);
+      if (!rr.verification.empty()) {
+        args.push_back("--verification");
+        args.push_back(rr.verification.string());
+      }
+      if (!rr.stability.empty()) {
+        args.push_back("--stability");
+        args.push_back(rr.stability.string());
+      }
       const int rc = run_program(args, log);
       std::string out = slurp(log);
       fs::remove(log, ec);
@@ -294,6 +493,8 @@ ReportResult write_report(const Grid& g, const Expansion& ex, const Store& store
   if (!opt.quiet) {
     std::fprintf(stderr, "report: %s (%d jobs), %s (%d fragments)", rr.summary.string().c_str(), rr.rows,
                  rr.fragments.string().c_str(), rr.fragment_rows);
+    if (!rr.verification.empty()) std::fprintf(stderr, ", %s", rr.verification.string().c_str());
+    if (!rr.stability.empty()) std::fprintf(stderr, ", %s", rr.stability.string().c_str());
     if (!rr.figures.empty()) std::fprintf(stderr, ", %zu figures", rr.figures.size());
     std::fprintf(stderr, "\n");
     for (const auto& w : rr.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

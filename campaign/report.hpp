@@ -12,10 +12,21 @@
 //   fragments.csv   every job's DIR/fragments.csv (written by sph at the end of a run), its
 //                   rows prefixed by job_id; columns are the union over the jobs, in order
 //                   of first appearance (jobs with other bodies or materials leave cells empty).
+//   verification.csv  with `report: {verification: true}`: one row per job (case, job_id,
+//                   state, the axes, particles, mean_h, wall_s, steps, energy_error, error_l1
+//                   and the other reference figures, series, order), grouped into series (jobs that
+//                   differ only in axes ending in spacing/particles/force_factor and their zip
+//                   partners) ordered by particles then steps, and `order`: the least-squares
+//                   convergence order of error_l1 over the series' finished jobs, against
+//                   N^(1/D) when the particle counts differ, else against the step count.
+//   stability.csv   with `report: {stability: true}`: case (scene name), job_id, the axes,
+//                   outcome (`stable` when done, `stopped: ERROR` when failed or interrupted,
+//                   else the state), steps, dt_min, energy_error, momentum_error, wall_s.
 //   *.png           scripts/campaign_figures.py with Debian's /usr/bin/python3 and
 //                   matplotlib: largest-fragment fraction against each axis, an outcome map
 //                   over the first two axes that vary, energy error against wall time per
-//                   job. Without python or matplotlib a warning, and the tables are written.
+//                   job; error_vs_runtime.png (verification) and stability_energy_vs_wall.png
+//                   (stability). Without python or matplotlib a warning, and the tables are written.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,6 +46,7 @@ struct ReportOptions {
 
 struct ReportResult {
   std::filesystem::path summary, fragments;
+  std::filesystem::path verification, stability;  // empty unless the grid's `report` asks
   std::vector<std::filesystem::path> figures;
   std::vector<std::string> warnings;
   int rows = 0, fragment_rows = 0;

@@ -2,12 +2,17 @@
 """Figures of a campaign from its summary.csv; called by `campaign report`.
 
     campaign_figures.py SUMMARY.csv OUTDIR --axes PATH [PATH ...]
+                        [--verification verification.csv] [--stability stability.csv]
 
 Writes into OUTDIR
   largest_fraction.png     m_largest_frac against each matrix axis (one panel per axis)
   outcome_map.png          the outcome of each job over the first two axes that vary
                            (the job's state where no outcome is known yet)
   energy_error_vs_wall.png each job's relative energy error against its wall time
+  error_vs_runtime.png     (--verification) error_l1 against wall time, log-log, one line
+                           per series, labelled with its fitted order
+  stability_energy_vs_wall.png (--stability) energy error against wall time, stable runs
+                           as dots, stopped ones as crosses
 and prints one `wrote PATH` line per figure. Exit status 3 when matplotlib is missing
 (Debian: apt-get install python3-matplotlib), 2 on bad arguments.
 """
@@ -38,11 +43,76 @@ def axis_positions(values):
     return [cats.index(v) for v in values], cats
 
 
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def error_vs_runtime(plt, rows):
+    """error_l1 against wall time per series of verification.csv (log-log)."""
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    series = []
+    for r in rows:
+        if r.get("series") not in series:
+            series.append(r.get("series"))
+    drawn = 0
+    for s in series:
+        pts = [(number(r.get("wall_s")), number(r.get("error_l1"))) for r in rows if r.get("series") == s]
+        pts = sorted((w, e) for w, e in pts if w is not None and e is not None and w > 0 and e > 0)
+        if not pts:
+            continue
+        order = next((r.get("order") for r in rows if r.get("series") == s and r.get("order")), "")
+        label = s if not order else f"{s} (order {float(order):.2f})"
+        ax.plot([w for w, _ in pts], [e for _, e in pts], marker="o", label=label)
+        drawn += 1
+    if drawn:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.legend(fontsize=7, loc="best")
+    else:
+        ax.text(0.5, 0.5, "no finished job with error_l1 yet", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel("error_l1 (against the reference)")
+    ax.set_title("error against run time per series", fontsize=11)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    return fig
+
+
+def stability_energy(plt, rows):
+    """energy error against wall time from stability.csv; stopped runs marked."""
+    fig, ax = plt.subplots(figsize=(6.0, 4.3))
+    pts = [(number(r.get("wall_s")), number(r.get("energy_error")), r) for r in rows]
+    pts = [(w, max(e, 1e-17), r) for w, e, r in pts if w is not None and e is not None and w > 0]
+    for stable, marker, colour, name in ((True, "o", "tab:blue", "stable"), (False, "x", "tab:red", "stopped")):
+        sel = [(w, e) for w, e, r in pts if (r.get("outcome") == "stable") == stable]
+        if sel:
+            ax.scatter([w for w, _ in sel], [e for _, e in sel], marker=marker, color=colour, s=35, label=name)
+    if pts:
+        ws = [w for w, _, _ in pts]
+        es = [e for _, e, _ in pts]
+        if max(ws) > 10 * min(ws):
+            ax.set_xscale("log")
+        if max(es) > 10 * min(es):
+            ax.set_yscale("log")
+        ax.legend(fontsize=8, loc="best")
+    else:
+        ax.text(0.5, 0.5, "no job with an energy error yet", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel("relative energy error")
+    ax.set_title("stability: energy error against wall time", fontsize=11)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    return fig
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("summary")
     ap.add_argument("outdir")
     ap.add_argument("--axes", nargs="*", default=[])
+    ap.add_argument("--verification", default=None)
+    ap.add_argument("--stability", default=None)
     a = ap.parse_args()
     try:
         import matplotlib
@@ -166,6 +236,13 @@ def main():
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     save(fig, "energy_error_vs_wall.png")
+
+    if a.verification:
+        fig = error_vs_runtime(plt, read_rows(a.verification))
+        save(fig, "error_vs_runtime.png")
+    if a.stability:
+        fig = stability_energy(plt, read_rows(a.stability))
+        save(fig, "stability_energy_vs_wall.png")
 
     for p in written:
         print(f"wrote {p}")

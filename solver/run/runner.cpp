@@ -527,6 +527,7 @@ class Runner {
     j["momentum_error"] = err.momentum;
     j["angular_momentum_error"] = err.angular_momentum;
     j["mean_neighbours"] = mean_neighbours();
+    j["mean_h"] = mean_h();
     j["neighbour_warnings"] = neighbour_warnings_;
     j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbours().bytes()) / s_.ps.n : 0.0;
     if (out.state == "done") put_fragments(j);
@@ -551,6 +552,13 @@ class Runner {
     write_text_atomic(opt_.out_dir / "fragments.csv", fragments_csv(table));
     put_outcome(j, classify_collision(table, collision_pair(&scene_, table)), table);
     j["fragments_wall_s"] = now_s() - t0;
+  }
+
+  // The campaign's verification table fits convergence orders against it.
+  double mean_h() const {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < s_.ps.n; ++i) sum += s_.ps.h[i];
+    return s_.ps.n ? sum / s_.ps.n : 0.0;
   }
 
   double mean_neighbours() const {
