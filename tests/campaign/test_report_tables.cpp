@@ -259,8 +259,8 @@ report: {stability: true}
   EXPECT_EQ(t.rows[0].at("job_id"), ex.jobs[0].id);
   EXPECT_EQ(t.rows[0].at("outcome"), "stable");
   EXPECT_EQ(t.rows[0].at("steps"), "120");
-  EXPECT_EQ(t.rows[0].at("dt_min"), "0.0001");
-  EXPECT_EQ(t.rows[0].at("energy_error"), "2e-05");
+  EXPECT_EQ(std::stod(t.rows[0].at("dt_min")), 1e-4);
+  EXPECT_EQ(std::stod(t.rows[0].at("energy_error")), 2e-5);
   EXPECT_EQ(t.rows[1].at("outcome"), "stopped: time step 1e-09 s fell below the floor 1e-06 s");
   EXPECT_EQ(t.rows[1].at("steps"), "7");
   EXPECT_EQ(t.rows[1].at("time.courant"), "0.2");
@@ -281,9 +281,16 @@ run: {jobs: 2, threads_per_job: 1}
 report: {verification: true, stability: true}
 )");
   const fs::path results = f.dir / "results";
-  const Result r = run_campaign({"run", grid, "--results", results.string(), "--progress", "plain", "--no-figures"});
+  const Result r = run_campaign({"run", grid, "--results", results.string(), "--progress", "plain"});
   ASSERT_EQ(r.status, 0) << r.out;
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
+    for (const char* png : {"error_vs_runtime.png", "stability_energy_vs_wall.png"}) {
+      const std::string s = slurp(results / png);
+      EXPECT_TRUE(s.size() > 8 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) << png << "\n" << r.out;
+    }
+  }
   const Table t = read_table(results / "verification.csv");
+  if (std::getenv("ISPH_KEEP_TABLES")) std::fprintf(stderr, "%s", slurp(results / "verification.csv").c_str());
   ASSERT_EQ(t.rows.size(), 3u);
   for (const auto& row : t.rows) {
     EXPECT_EQ(row.at("state"), "done");
