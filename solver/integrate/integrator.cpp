@@ -21,7 +21,8 @@ std::vector<typename TimeIntegrator<D>::Slot> TimeIntegrator<D>::slots(State<D>&
   if (model_.scene().sph.density == DensityMethod::continuity)
     out.push_back({"rho", ps.rho.data(), ps.drho.data(), n});
   if (ps.groups.strength) out.push_back({"S", ps.S.data()->data(), ps.dS.data()->data(), n * D * D});
-  if (ps.groups.damage) out.push_back({"damage", ps.damage.data(), ps.ddamage.data(), n});
+  // Damage integrates D^(1/3), whose rate is constant at fixed active flaws (physics/damage.hpp).
+  if (ps.groups.damage) out.push_back({"damage_cbrt", ps.damage_cbrt.data(), ps.ddamage.data(), n});
   return out;
 }
 

@@ -22,6 +22,15 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
     c.shear_modulus = c.solid ? m.shear_modulus : 0.0;
     c.yield_stress = m.yield_stress;
     mat_.push_back(c);
+    physics::DamageMaterial dm;
+    if (groups_.damage && m.weibull && c.solid) {
+      // Bulk modulus at rest: Murnaghan's K, Tillotson's A (dp/dmu at rho0, u = 0).
+      const double K = m.eos.type == EosType::murnaghan ? m.eos.K : m.eos.A;
+      dm.brittle = true;
+      dm.young = physics::young_modulus(K, m.shear_modulus);
+      dm.crack_speed = physics::crack_speed(K, m.shear_modulus, m.eos.rho0);
+    }
+    damage_mat_.push_back(dm);
   }
   if (scene.domain) {
     Vec<D> lo, hi;
@@ -61,6 +70,14 @@ void Model<D>::find_neighbours(State<D>& s) {
 
 template <int D>
 void Model<D>::equation_of_state(State<D>& s) const {
+  undamaged_equation_of_state(s);
+  if (!groups_.damage) return;
+  auto& ps = s.ps;
+  for (std::size_t i = 0; i < ps.n; ++i) ps.p[i] = physics::damaged_pressure(ps.p[i], ps.damage[i]);
+}
+
+template <int D>
+void Model<D>::undamaged_equation_of_state(State<D>& s) const {
   auto& ps = s.ps;
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
 #pragma omp parallel for schedule(static)
@@ -86,6 +103,7 @@ StepChoice Model<D>::time_step(const State<D>& s) const {
     for (std::int64_t i = 0; i < n; ++i) {
       local.take(courant_dt(tc.courant, ps.h[i], ps.vsig[i]), StepLimit::courant, i);
       local.take(force_dt(tc.force_factor, ps.h[i], ps.dv[i].norm()), StepLimit::force, i);
+      if (groups_.damage) local.take(physics::damage_dt(tc.damage_step, ps.ddamage[i]), StepLimit::damage, i);
     }
 #pragma omp critical
     best.take(local.dt, local.limit, local.particle);
@@ -122,6 +140,7 @@ void Model<D>::update_smoothing_lengths(State<D>& s) const {
 template <int D>
 void Model<D>::after_step(State<D>& s) const {
   wrap_positions(s);
+  if (groups_.damage) physics::clamp_damage(s.ps);
   update_smoothing_lengths(s);
 }
 

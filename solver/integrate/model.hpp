@@ -9,6 +9,7 @@
 #include "eos/eos.hpp"
 #include "integrate/state.hpp"
 #include "integrate/timestep.hpp"
+#include "physics/damage.hpp"
 #include "physics/force_pass.hpp"
 #include "scene/scene.hpp"
 #include "tree/neighbours.hpp"
@@ -49,7 +50,8 @@ class Model {
   StepChoice time_step(const State<D>& s) const;
   // Corrections after a completed step: periodic wrap, plastic return, smoothing lengths.
   void after_step(State<D>& s) const;
-  // Fill p and cs from the EOS (also used for output after a step).
+  // Fill p and cs from the EOS, with damage the tensile pressure reduced by the current D
+  // (for output after a step; the eos pass itself writes the undamaged p).
   void equation_of_state(State<D>& s) const;
   // Smoothing lengths from the density, h = eta (m/rho)^(1/D), within the bounds.
   void update_smoothing_lengths(State<D>& s) const;
@@ -59,11 +61,13 @@ class Model {
  private:
   void build_passes();
   void find_neighbours(State<D>& s);
+  void undamaged_equation_of_state(State<D>& s) const;
 
   Scene scene_;
   FieldGroups groups_;
   std::vector<MaterialEos> eos_;
   std::vector<MaterialConstants> mat_;
+  std::vector<physics::DamageMaterial> damage_mat_;  // groups.damage
   Periodicity<D> per_;
   Vec<D> domain_min_ = Vec<D>::Zero();
   Octree<D> tree_;

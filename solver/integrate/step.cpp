@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "integrate/model.hpp"
+#include "physics/damage.hpp"
 #include "physics/density.hpp"
 #include "physics/force_pass.hpp"
 #include "physics/gravity.hpp"
@@ -25,7 +26,15 @@ void Model<D>::build_passes() {
           return std::function<void(State<D>&)>(
               [this](State<D>& s) { physics::density_summation<D, K>(s.ps, nl_, per_); });
         }));
-  add("eos", [this](State<D>& s) { equation_of_state(s); });
+  add("eos", [this](State<D>& s) { undamaged_equation_of_state(s); });
+  if (groups_.damage) {  // D, active flaws, rate of D^(1/3), damaged tensile p: before the stress
+    std::function<void(State<D>&)> f;
+    if (sc.physics.damage_growth == DamageGrowth::cube_root)
+      f = [this](State<D>& s) { physics::damage_pass<D, DamageGrowth::cube_root>(s.ps, damage_mat_, support_); };
+    else
+      f = [this](State<D>& s) { physics::damage_pass<D, DamageGrowth::linear>(s.ps, damage_mat_, support_); };
+    add("damage", std::move(f));
+  }
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);
         std::function<void(State<D>&)> f;

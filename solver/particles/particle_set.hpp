@@ -34,8 +34,12 @@ struct ParticleSet {
   std::vector<Mat<D>> grad_v, sigma_rho2;          // groups.strength: velocity gradient, sigma/rho^2
   std::vector<Mat<D>> R_art;                       // groups.artificial_stress (Monaghan 2000)
   std::vector<double> plastic_strain;              // groups.plasticity
-  std::vector<double> damage, ddamage;             // groups.damage (ddamage: d(D^1/3)/dt)
+  std::vector<double> damage, damage_cbrt, ddamage;  // groups.damage: D, D^(1/3), d(D^1/3)/dt
   std::vector<std::int32_t> n_flaws, n_active_flaws;  // groups.damage
+  std::vector<std::int64_t> flaw_offset;           // groups.damage: first threshold in flaw_eps
+  // groups.damage, not per particle: every particle's flaw thresholds, ascending, at
+  // [flaw_offset[i], flaw_offset[i] + n_flaws[i]) (physics/flaws.hpp). Never reordered.
+  std::vector<double> flaw_eps;
   std::vector<Vec<D>> a_grav;                      // groups.gravity
   std::vector<double> phi;                         // groups.gravity
 
@@ -72,10 +76,16 @@ struct ParticleSet {
     if (groups.plasticity)
       f(FieldDesc{"plastic_strain", none, "accumulated plastic strain", true, true}, plastic_strain);
     if (groups.damage) {
-      f(FieldDesc{"damage", none, "scalar damage D (0 intact, 1 fully damaged)", true, true}, damage);
+      // The integrated variable is D^(1/3) (damage_cbrt): with D itself the rate
+      // 3 D^(2/3) dD^(1/3)/dt would never leave D = 0. D follows from it (capped).
+      f(FieldDesc{"damage", none, "scalar damage D = damage_cbrt^3 (0 intact, 1 fully damaged)", true, true}, damage);
+      f(FieldDesc{"damage_cbrt", none, "D^(1/3), the integrated damage variable (Benz & Asphaug 1994)", true, false},
+        damage_cbrt);
       f(FieldDesc{"ddamage", rate, "rate of D^(1/3)", false, false}, ddamage);
       f(FieldDesc{"n_flaws", none, "Weibull flaws of the particle", true, true}, n_flaws);
-      f(FieldDesc{"n_active_flaws", none, "flaws active at the current strain", true, true}, n_active_flaws);
+      f(FieldDesc{"n_active_flaws", none, "flaws activated so far (never decreases)", true, true}, n_active_flaws);
+      f(FieldDesc{"flaw_offset", none, "index of the particle's first threshold in flaw_eps", true, false},
+        flaw_offset);
     }
     if (groups.gravity) {
       f(FieldDesc{"a_grav", acceleration, "gravitational acceleration", false, true}, a_grav);
@@ -83,10 +93,19 @@ struct ParticleSet {
     }
   }
 
+  // Stores whose length is not n (the checkpoint writes them under /ragged/).
+  template <class F>
+  void visit_ragged_fields(F&& f) {
+    if (groups.damage)
+      f(FieldDesc{"flaw_eps", units::none, "flaw activation strains, ascending per particle (see flaw_offset)", true, false},
+        flaw_eps);
+  }
+
   // Allocate every field of the groups for n particles (values zero).
   void allocate(std::size_t count, const FieldGroups& g) {
     groups = g;
     n = count;
+    flaw_eps.clear();
     visit_fields([&](const FieldDesc&, auto& vec) {
       using T = typename std::decay_t<decltype(vec)>::value_type;
       vec.assign(count, zero_value<T>());
@@ -99,7 +118,7 @@ struct ParticleSet {
     visit_fields([&](const FieldDesc&, auto& vec) {
       b += vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
     });
-    return b;
+    return b + flaw_eps.capacity() * sizeof(double);
   }
 
   // Reorder every allocated field: new[i] = old[perm[i]].

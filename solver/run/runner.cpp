@@ -460,6 +460,7 @@ class Runner {
     j["momentum_error"] = err.momentum;
     j["angular_momentum_error"] = err.angular_momentum;
     j["mean_neighbours"] = mean_neighbours();
+    j["damaged_mass_frac"] = damaged_mass_fraction();
     j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbours().bytes()) / s_.ps.n : 0.0;
     if (scene_.reference && out.state == "done") {
       model_.equation_of_state(s_);
@@ -472,6 +473,17 @@ class Runner {
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;
     write_text_atomic(opt_.out_dir / "result.json", j.dump(2) + "\n");
+  }
+
+  // Mass with D >= 1 over the total (0 with damage off).
+  double damaged_mass_fraction() const {
+    if (!s_.ps.groups.damage) return 0.0;
+    double broken = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < s_.ps.n; ++i) {
+      total += s_.ps.m[i];
+      if (s_.ps.damage[i] >= 1.0) broken += s_.ps.m[i];
+    }
+    return total > 0.0 ? broken / total : 0.0;
   }
 
   double mean_neighbours() const {

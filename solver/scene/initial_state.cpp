@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "physics/flaws.hpp"
 #include "scene/lattice.hpp"
 #include "scene/shapes.hpp"
 
@@ -165,6 +166,7 @@ State<D> make_initial_state(const Scene& scene, const FieldGroups& groups) {
       ps.v[j] -= vc;
     }
   }
+  if (groups.damage) physics::seed_flaws<D>(scene, ps);
   return s;
 }
 

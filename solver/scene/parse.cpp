@@ -30,6 +30,8 @@ constexpr std::array<EnumName<Plasticity>, 2> kPlasticity{
     {{"none", Plasticity::none}, {"von_mises", Plasticity::von_mises}}};
 constexpr std::array<EnumName<DamageModel>, 2> kDamage{
     {{"none", DamageModel::none}, {"grady_kipp", DamageModel::grady_kipp}}};
+constexpr std::array<EnumName<DamageGrowth>, 2> kDamageGrowth{
+    {{"cube_root", DamageGrowth::cube_root}, {"linear", DamageGrowth::linear}}};
 constexpr std::array<EnumName<GravityMethod>, 3> kGravity{{{"none", GravityMethod::none},
                                                            {"barnes_hut", GravityMethod::barnes_hut},
                                                            {"direct", GravityMethod::direct}}};
@@ -74,6 +76,7 @@ void read_physics(YamlReader r, PhysicsConfig& p) {
   r.get("strength", p.strength);
   r.get("plasticity", p.plasticity, kPlasticity);
   r.get("damage", p.damage, kDamage);
+  r.get("damage_growth", p.damage_growth, kDamageGrowth);
   r.get("gravity", p.gravity, kGravity);
   r.get("artificial_stress", p.artificial_stress);
   r.done();
@@ -478,8 +481,11 @@ void check_materials_for_physics(const Scene& sc, std::vector<YamlReader>& mats)
     for (const std::string& name : used) {
       const int i = sc.material_index(name);
       const MaterialConfig& m = sc.materials[i];
-      if (m.eos.type == EosType::ideal_gas) continue;  // a gas has no strength
       const std::string why = " (body '" + b.name + "' uses material '" + m.name + "')";
+      if (sc.physics.damage != DamageModel::none && b.flaws && m.weibull && m.eos.type == EosType::ideal_gas)
+        mats[i].fail("weibull", "physics.damage is on" + why +
+                                    ": Weibull flaws need a solid (murnaghan or tillotson EOS), got ideal_gas");
+      if (m.eos.type == EosType::ideal_gas) continue;  // a gas has no strength
       if (sc.physics.strength && !(m.shear_modulus > 0.0))
         mats[i].fail("shear_modulus", "physics.strength is on" + why + ": expected shear_modulus > 0, got " +
                                           fmt(m.shear_modulus));

@@ -13,6 +13,9 @@ enum class DensityMethod { continuity, summation };
 enum class Integrator { predictor_corrector, rk2_adaptive };
 enum class Plasticity { none, von_mises };
 enum class DamageModel { none, grady_kipp };
+// Growth of D^(1/3) with the active flaws: n_act^(1/3) c_g / R_s (OpenSPH) or n_act c_g / R_s
+// (miluphcuda, Schaefer et al. 2016); see physics/damage.hpp.
+enum class DamageGrowth { cube_root, linear };
 enum class GravityMethod { none, barnes_hut, direct };
 enum class EosType { ideal_gas, murnaghan, tillotson };
 enum class ShapeType { sphere, box, spheroid, shell };
@@ -22,6 +25,7 @@ struct PhysicsConfig {
   bool strength = false;
   Plasticity plasticity = Plasticity::none;
   DamageModel damage = DamageModel::none;
+  DamageGrowth damage_growth = DamageGrowth::cube_root;
   GravityMethod gravity = GravityMethod::none;
   bool artificial_stress = false;
 };
