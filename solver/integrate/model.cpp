@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "integrate/model.hpp"
+#include "physics/plasticity.hpp"
 
 namespace isph {
 
@@ -31,6 +32,8 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
       dm.crack_speed = physics::crack_speed(K, m.shear_modulus, m.eos.rho0);
     }
     damage_mat_.push_back(dm);
+    shear_modulus_.push_back(c.shear_modulus);
+    yield_stress_.push_back(c.solid && scene.physics.plasticity == Plasticity::von_mises ? c.yield_stress : 0.0);
   }
   if (scene.domain) {
     Vec<D> lo, hi;
@@ -48,6 +51,7 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
   force_params_.beta = scene.sph.beta;
   force_params_.per = per_;
   force_params_.art_n = scene.sph.artificial_stress_n;
+  force_params_.grad_correction = scene.sph.gradient_correction;
   force_params_.art_w_dp = dispatch_kernel(scene.sph.kernel, [&](auto k) {
     using K = decltype(k);
     return 1.0 / K::template W<D>(1.0 / scene.sph.eta, 1.0);
@@ -140,7 +144,13 @@ void Model<D>::update_smoothing_lengths(State<D>& s) const {
 template <int D>
 void Model<D>::after_step(State<D>& s) const {
   wrap_positions(s);
-  if (groups_.damage) physics::clamp_damage(s.ps);
+  if (groups_.damage) physics::clamp_damage(s.ps);  // before the return, which uses the damaged yield
+  if (groups_.plasticity) {
+    if (groups_.damage)
+      physics::plasticity_pass<D, true>(s.ps, yield_stress_, shear_modulus_);
+    else
+      physics::plasticity_pass<D, false>(s.ps, yield_stress_, shear_modulus_);
+  }
   update_smoothing_lengths(s);
 }
 

@@ -9,6 +9,7 @@
 #include "physics/density.hpp"
 #include "physics/force_pass.hpp"
 #include "physics/gravity.hpp"
+#include "physics/strength.hpp"
 #include "physics/xsph.hpp"
 
 namespace isph {
@@ -35,6 +36,16 @@ void Model<D>::build_passes() {
       f = [this](State<D>& s) { physics::damage_pass<D, DamageGrowth::linear>(s.ps, damage_mat_, support_); };
     add("damage", std::move(f));
   }
+  if (sc.physics.strength) {  // sigma/rho^2 (and R/rho^2) for the force pass; with damage (1 - D) S
+    const double eps = sc.sph.artificial_stress_eps;
+    const bool art = sc.physics.artificial_stress, dmg = groups_.damage;
+    std::function<void(State<D>&)> f;
+    if (art && dmg) f = [eps](State<D>& s) { physics::stress_pass<D, true, true>(s.ps, eps); };
+    else if (art) f = [eps](State<D>& s) { physics::stress_pass<D, true, false>(s.ps, eps); };
+    else if (dmg) f = [](State<D>& s) { physics::stress_pass<D, false, true>(s.ps, 0.0); };
+    else f = [](State<D>& s) { physics::stress_pass<D, false, false>(s.ps, 0.0); };
+    add("stress", std::move(f));
+  }
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);
         std::function<void(State<D>&)> f;
@@ -46,6 +57,8 @@ void Model<D>::build_passes() {
           f = [this](State<D>& s) { physics::force_pass<D, K, true, true>(s.ps, nl_, force_params_); };
         return f;
       }));
+  if (sc.physics.strength)  // dS/dt from the grad_v the force pass gathered
+    add("stress_rate", [this](State<D>& s) { physics::stress_rate_pass<D>(s.ps, shear_modulus_); });
   if (sc.physics.gravity != GravityMethod::none)  // adds a_grav to the dv the force pass assigned
     add("gravity", [this, g = std::make_shared<physics::GravityPass<D>>(sc, per_)](State<D>& s) {
       (*g)(s.ps, tree_, nl_);
@@ -59,7 +72,10 @@ void Model<D>::build_passes() {
   if (groups_.fixed)
     add("hold_fixed", [](State<D>& s) {
       for (std::size_t i = 0; i < s.ps.n; ++i)
-        if (s.ps.fixed[i]) s.ps.dv[i].setZero();
+        if (s.ps.fixed[i]) {
+          s.ps.dv[i].setZero();
+          if (s.ps.groups.xsph) s.ps.v_xsph[i] = s.ps.v[i];  // no smoothing drift of a clamp
+        }
     });
 }
 
