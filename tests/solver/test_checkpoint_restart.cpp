@@ -9,6 +9,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <string>
@@ -99,7 +100,23 @@ bodies:
      position: [0.0185, 0.003, 0], velocity: [-300, 0, 0], state: {density: 2700}}
 )",
      30, 11},
-    // {"damage_2d_grady_kipp", ...},   with physics.damage: grady_kipp and weibull flaws
+    // A rod pulled apart: flaws activate and damage grows within the first steps; with
+    // plasticity for the damaged yield. The flaw store (ragged) goes through the file.
+    {"damage_2d_grady_kipp_plastic", R"(scene: rod
+dimensions: 2
+physics: {strength: true, damage: grady_kipp, plasticity: von_mises}
+time: {end: 1.0e-5}
+seed: 77
+materials:
+  - {name: rock, eos: {type: murnaghan, rho0: 2700, K: 2.67e10, n: 4}, shear_modulus: 2.27e10, yield_stress: 1.0e8,
+     weibull: {k: 6.0e30, m: 8.5}}
+bodies:
+  - {name: left, material: rock, shape: {type: box, min: [-0.02, 0, 0], max: [0.0, 0.006, 0]}, spacing: 1.0e-3,
+     velocity: [-20, 0, 0]}
+  - {name: right, material: rock, shape: {type: box, min: [0.0, 0, 0], max: [0.02, 0.006, 0]}, spacing: 1.0e-3,
+     velocity: [20, 0, 0]}
+)",
+     40, 13},
     // {"gravity_3d_barnes_hut", ...},  with physics.gravity: barnes_hut
 };
 
@@ -185,6 +202,10 @@ void check_restart(const RestartCase& c) {
 
   const auto r = all_bytes(ref), a = all_bytes(resumed), b = all_bytes(straight);
   EXPECT_EQ(differing(r, b), "") << "one thread against two, uninterrupted";
+  if (ref.ps.groups.damage) {  // the case must exercise damage, and the flaw store come back whole
+    EXPECT_GT(*std::max_element(ref.ps.damage.begin(), ref.ps.damage.end()), 0.0) << "no damage grew";
+    EXPECT_EQ(ref.ps.flaw_eps, resumed.ps.flaw_eps);
+  }
   EXPECT_EQ(differing(r, a), "") << "resumed at step " << c.stop_at << " against uninterrupted";
   EXPECT_EQ(std::memcmp(&ref.t, &resumed.t, sizeof(double)), 0);
   EXPECT_EQ(ref.dt_last, resumed.dt_last);
