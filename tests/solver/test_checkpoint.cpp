@@ -68,6 +68,13 @@ void fill_random(ParticleSet<D>& ps, std::uint64_t seed) {
     const std::size_t len = vec.size() * sizeof(vec[0]);
     for (std::size_t k = 0; k < len; ++k) bytes[k] = static_cast<unsigned char>(splitmix(seed) >> 56);
   });
+  // The ragged stores (the flaw thresholds) at a length that is not the particle count.
+  ps.visit_ragged_fields([&](const FieldDesc&, auto& vec) {
+    vec.resize(3 * ps.n + 5);
+    auto* bytes = reinterpret_cast<unsigned char*>(vec.data());
+    const std::size_t len = vec.size() * sizeof(vec[0]);
+    for (std::size_t k = 0; k < len; ++k) bytes[k] = static_cast<unsigned char>(splitmix(seed) >> 56);
+  });
 }
 
 template <int D>
@@ -76,6 +83,11 @@ std::map<std::string, std::string> field_bytes(ParticleSet<D>& ps, bool restart_
   ps.visit_fields([&](const FieldDesc& d, auto& vec) {
     if (restart_only && !d.restart) return;
     out[d.name] = std::string(reinterpret_cast<const char*>(vec.data()), vec.size() * sizeof(vec[0]));
+  });
+  ps.visit_ragged_fields([&](const FieldDesc& d, auto& vec) {
+    if (restart_only && !d.restart) return;
+    out[std::string("ragged/") + d.name] =
+        std::string(reinterpret_cast<const char*>(vec.data()), vec.size() * sizeof(vec[0]));
   });
   return out;
 }
@@ -144,7 +156,11 @@ void round_trip() {
   s.ps.visit_fields([&](const FieldDesc& d, auto&) {
     if (d.restart) restart.emplace_back(d.name);
   });
+  s.ps.visit_ragged_fields([&](const FieldDesc& d, auto&) {
+    if (d.restart) restart.emplace_back(std::string("ragged/") + d.name);
+  });
   EXPECT_EQ(w.fields, restart);
+  EXPECT_EQ(r.ps.flaw_eps.size(), 3u * 57u + 5u);
 }
 
 // Overwrite bytes of a file at an offset.
