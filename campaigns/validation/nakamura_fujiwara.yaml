@@ -38,7 +38,7 @@ bodies:
   - name: projectile
     material: nylon
     shape: {type: sphere, radius: 3.43e-3}
-    spacing: 2.0e-3
+    spacing: 1.5e-3
     lattice: hcp
     flaws: false
 impact:

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/error.hpp"
 #include "integrate/integrator.hpp"
 #include "io/hdf5.hpp"
 #include "run/runner.hpp"
@@ -131,6 +132,40 @@ TEST(DamageFormulas, GrowthForms) {
   EXPECT_DOUBLE_EQ(damage_cbrt_cap(1, 8), 0.5);
   EXPECT_DOUBLE_EQ(damage_cbrt_cap(8, 8), 1.0);
   EXPECT_DOUBLE_EQ(damage_dt(0.1, 2e6), 5e-8);
+}
+
+TEST(DamageScene, GrowthOptionAndBadInput) {
+  const std::string base = R"(scene: x
+dimensions: 2
+physics: {strength: true, damage: grady_kipp@GROWTH@}
+time: {end: 1.0}
+materials:
+  - {name: rock, eos: {type: @EOS@}, shear_modulus: 1.0e9, weibull: {k: 1.0e20, m: 9}}
+bodies:
+  - {name: b, material: rock, shape: {type: sphere, radius: 0.01}, spacing: 1.0e-3, state: {density: 1000}}
+)";
+  const std::string rock = "murnaghan, rho0: 1000, K: 1.0e9";
+  auto scene = [&](const std::string& growth, const std::string& eos) {
+    return isph::testing::fill(base, {{"GROWTH", growth}, {"EOS", eos}});
+  };
+  EXPECT_EQ(parse_scene_text(scene("", rock), "x.yaml").physics.damage_growth, DamageGrowth::cube_root);
+  EXPECT_EQ(parse_scene_text(scene(", damage_growth: linear", rock), "x.yaml").physics.damage_growth,
+            DamageGrowth::linear);
+  try {
+    parse_scene_text(scene(", damage_growth: quadratic", rock), "x.yaml");
+    ADD_FAILURE() << "no error for damage_growth: quadratic";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.yaml:3: physics.damage_growth: expected cube_root or linear, got 'quadratic'"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    parse_scene_text(scene("", "ideal_gas"), "x.yaml");
+    ADD_FAILURE() << "no error for Weibull flaws in a gas";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("materials[0].weibull: physics.damage is on"), std::string::npos)
+        << e.what();
+  }
 }
 
 // ---- constant strain ------------------------------------------------------------------

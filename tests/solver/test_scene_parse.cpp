@@ -17,6 +17,7 @@ physics:
   strength: true
   plasticity: von_mises
   damage: grady_kipp
+  damage_growth: linear
   gravity: barnes_hut
   artificial_stress: true
 sph:
@@ -160,6 +161,7 @@ TEST(SceneParse, FullSceneParsesWithEveryValue) {
   EXPECT_TRUE(s.physics.strength);
   EXPECT_EQ(s.physics.plasticity, Plasticity::von_mises);
   EXPECT_EQ(s.physics.damage, DamageModel::grady_kipp);
+  EXPECT_EQ(s.physics.damage_growth, DamageGrowth::linear);
   EXPECT_EQ(s.physics.gravity, GravityMethod::barnes_hut);
   EXPECT_TRUE(s.physics.artificial_stress);
 
