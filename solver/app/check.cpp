@@ -61,6 +61,30 @@ void print_impact(const Scene& sc) {
               im.frame == "centre_of_mass" ? "; positions and velocities shifted to the centre-of-mass frame" : "");
 }
 
+// Flaws per body: count, per particle, activation strains (the weakest is where damage starts).
+template <int D>
+void print_flaws(const Scene& sc, const State<D>& s) {
+  if (!s.ps.groups.damage) return;
+  const auto& ps = s.ps;
+  for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+    std::size_t np = 0, nf = 0;
+    double lo = INFINITY, hi = 0.0;
+    for (std::size_t i = 0; i < ps.n; ++i) {
+      if (ps.body[i] != static_cast<std::int32_t>(b) || ps.n_flaws[i] == 0) continue;
+      ++np;
+      nf += ps.n_flaws[i];
+      lo = std::min(lo, ps.flaw_eps[ps.flaw_offset[i]]);
+      hi = std::max(hi, ps.flaw_eps[ps.flaw_offset[i] + ps.n_flaws[i] - 1]);
+    }
+    if (np == 0) {
+      std::printf("  flaws of body %s: none\n", sc.bodies[b].name.c_str());
+      continue;
+    }
+    std::printf("  flaws of body %s: %zu on %zu particles (%.2f each, ln N = %.2f), activation strains %.3e to %.3e\n",
+                sc.bodies[b].name.c_str(), nf, np, double(nf) / np, std::log(double(np)), lo, hi);
+  }
+}
+
 template <int D>
 int check_dim(const Scene& sc) {
   Model<D> model(sc);
@@ -79,6 +103,7 @@ int check_dim(const Scene& sc) {
   std::printf("dimensions: %d\n", D);
   std::printf("particles: %zu\n", n);
   print_bodies(sc, s);
+  print_flaws(sc, s);
   print_impact(sc);
   std::printf("memory estimate: %.1f MB (%.0f bytes per particle, %.1f neighbours per particle)\n", bytes / 1e6,
               n ? bytes / n : 0.0, nb);
