@@ -6,7 +6,7 @@ dimensions: 3
 physics:
   strength: true
   plasticity: von_mises
-  damage: none              # grady_kipp once damage lands; the Weibull values and flaws flags are here
+  damage: grady_kipp        # Weibull flaws in the target (flaws: true), none in the projectile
   gravity: none             # 1 kg bodies: escape speed ~4e-5 m/s, nothing to bind
 sph:
   kernel: cubic_spline
