@@ -34,6 +34,7 @@
 
 #include "particles/particle_set.hpp"
 #include "physics/flaws.hpp"
+#include "physics/strength.hpp"
 #include "scene/scene.hpp"
 
 namespace isph::physics {
@@ -91,6 +92,18 @@ inline double tensile_strain(double p, const Mat<D>& S, double dmg, double young
   return max_principal_stress<D>(p, Mat<D>(keep * S)) / (keep * young);
 }
 
+// An upper bound of tensile_strain, cheap: the largest eigenvalue of a traceless symmetric
+// 3-D tensor is at most sqrt(2/3) |S| = 2 sqrt(J2 / 3), J2 of the full deviator. Below the
+// particle's next threshold the exact strain is not needed (no flaw can activate).
+template <int D>
+inline double tensile_strain_bound(double p, const Mat<D>& S, double dmg, double young) noexcept {
+  // (1 + 1e-12): room for the round-off of S's trace and of the exact eigenvalues.
+  const double s_max = 2.0 * std::sqrt(j2_invariant<D>(S) / 3.0) * (1.0 + 1e-12) + 1e-300;
+  if (p < 0.0) return (-p + s_max) / young;
+  const double keep = 1.0 - dmg;
+  return (-p + keep * s_max) / (keep * young);
+}
+
 // d(D^(1/3))/dt for n_act active flaws (see the header for the two forms).
 template <DamageGrowth G>
 inline double damage_growth_rate(std::int32_t n_act, double c_g, double support_radius) noexcept {
@@ -124,7 +137,8 @@ void damage_pass(ParticleSet<D>& ps, const std::vector<DamageMaterial>& mats, do
     const double c = std::min(ps.damage_cbrt[i], damage_cbrt_cap(na, nf));
     const double dmg = c * c * c;
     ps.damage[i] = dmg;
-    if (na < nf) {
+    const double next = na < nf ? ps.flaw_eps[ps.flaw_offset[i] + na] : 0.0;  // weakest inactive flaw
+    if (na < nf && tensile_strain_bound<D>(ps.p[i], ps.S[i], dmg, mat.young) >= next) {
       const double eps = tensile_strain<D>(ps.p[i], ps.S[i], dmg, mat.young);
       na = std::max(na, count_active_flaws(ps, static_cast<std::size_t>(i), eps));
       ps.n_active_flaws[i] = na;

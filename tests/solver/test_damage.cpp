@@ -58,6 +58,15 @@ void check_principal(std::mt19937& gen) {
     if constexpr (D == 3) S.diagonal().array() -= S.trace() / 3.0;  // traceless in 3-D
     const double p = u(gen);
     EXPECT_NEAR(max_principal_stress<D>(p, S), full_max_principal<D>(p, S), 1e-6) << "D = " << D;
+    // The cheap bound that lets the damage pass skip the eigenvalues is a bound.
+    const double E = 5e10, dmg = 0.3 * (k % 4);
+    EXPECT_GE(tensile_strain_bound<D>(p, S, dmg, E), tensile_strain<D>(p, S, dmg, E)) << "D = " << D;
+  }
+  // and tight for the axisymmetric deviator with one large tensile axis, S = diag(2, -1, -1) s.
+  if constexpr (D == 3) {
+    Mat<3> S = Mat<3>::Zero();
+    S.diagonal() << 2e7, -1e7, -1e7;
+    EXPECT_NEAR(tensile_strain_bound<3>(-1e7, S, 0.0, 5e10), tensile_strain<3>(-1e7, S, 0.0, 5e10), 1e-15);
   }
 }
 
