@@ -12,7 +12,7 @@
 // fields, so they follow the Morton re-sort like any field), and one array flaw_eps that
 // holds every particle's thresholds, ascending, at [flaw_offset, flaw_offset + n_flaws).
 // flaw_eps itself never moves: the per-particle offsets point into it whatever the order.
-// Counting active flaws is then one upper_bound.
+// Counting active flaws (thresholds below the strain) is then one binary search.
 //
 // Randomness: SplitMix64 (Steele, Lea & Flood 2014) seeded from the scene's `seed` and the
 // population's body and material index; integers in [0, N) by Lemire's multiply-shift
@@ -28,7 +28,7 @@
 namespace isph::physics {
 
 // SplitMix64: a 64-bit state advanced by the golden-ratio increment, output mixed by
-// Stafford's variant 13 finaliser (Steele, Lea & Flood 2014, OOPSLA, fig. 1).
+// Stafford's variant 13 finaliser (Steele, Lea & Flood 2014, OOPSLA).
 struct SplitMix64 {
   std::uint64_t state;
   explicit SplitMix64(std::uint64_t seed) : state(seed) {}
