@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "integrate/model.hpp"
+#include "physics/damage.hpp"
 #include "physics/density.hpp"
 #include "physics/force_pass.hpp"
 #include "physics/gravity.hpp"
@@ -26,12 +27,24 @@ void Model<D>::build_passes() {
           return std::function<void(State<D>&)>(
               [this](State<D>& s) { physics::density_summation<D, K>(s.ps, nl_, per_); });
         }));
-  add("eos", [this](State<D>& s) { equation_of_state(s); });
-  if (sc.physics.strength) {  // sigma/rho^2 (and R/rho^2) for the force pass
-    if (sc.physics.artificial_stress)
-      add("stress", [eps = sc.sph.artificial_stress_eps](State<D>& s) { physics::stress_pass<D, true>(s.ps, eps); });
+  add("eos", [this](State<D>& s) { undamaged_equation_of_state(s); });
+  if (groups_.damage) {  // D, active flaws, rate of D^(1/3), damaged tensile p: before the stress
+    std::function<void(State<D>&)> f;
+    if (sc.physics.damage_growth == DamageGrowth::cube_root)
+      f = [this](State<D>& s) { physics::damage_pass<D, DamageGrowth::cube_root>(s.ps, damage_mat_, support_); };
     else
-      add("stress", [](State<D>& s) { physics::stress_pass<D, false>(s.ps, 0.0); });
+      f = [this](State<D>& s) { physics::damage_pass<D, DamageGrowth::linear>(s.ps, damage_mat_, support_); };
+    add("damage", std::move(f));
+  }
+  if (sc.physics.strength) {  // sigma/rho^2 (and R/rho^2) for the force pass; with damage (1 - D) S
+    const double eps = sc.sph.artificial_stress_eps;
+    const bool art = sc.physics.artificial_stress, dmg = groups_.damage;
+    std::function<void(State<D>&)> f;
+    if (art && dmg) f = [eps](State<D>& s) { physics::stress_pass<D, true, true>(s.ps, eps); };
+    else if (art) f = [eps](State<D>& s) { physics::stress_pass<D, true, false>(s.ps, eps); };
+    else if (dmg) f = [](State<D>& s) { physics::stress_pass<D, false, true>(s.ps, 0.0); };
+    else f = [](State<D>& s) { physics::stress_pass<D, false, false>(s.ps, 0.0); };
+    add("stress", std::move(f));
   }
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);

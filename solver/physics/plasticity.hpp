@@ -31,15 +31,23 @@ inline ReturnResult von_mises_return(Mat<D>& S, double yield, double mu) noexcep
 }
 
 // After a step: every solid particle of a material with a yield stress. yield[m] = 0 means
-// no yield (a gas, or a material without strength).
-template <int D>
+// no yield (a gas, or a material without strength). With Damage the yield stress is
+// (1 - D) Y (Benz & Asphaug 1994), applied to the stored S (the force sees (1 - D) S); a fully
+// damaged particle keeps no deviator.
+template <int D, bool Damage = false>
 void plasticity_pass(ParticleSet<D>& ps, const std::vector<double>& yield, const std::vector<double>& shear_modulus) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const int m = ps.material[i];
     if (!(yield[m] > 0.0)) continue;
-    ps.plastic_strain[i] += von_mises_return<D>(ps.S[i], yield[m], shear_modulus[m]).plastic_strain;
+    double y = yield[m];
+    if constexpr (Damage) y *= 1.0 - ps.damage[i];
+    if (!(y > 0.0)) {  // fully damaged: no shear strength left
+      ps.S[i].setZero();
+      continue;
+    }
+    ps.plastic_strain[i] += von_mises_return<D>(ps.S[i], y, shear_modulus[m]).plastic_strain;
   }
 }
 

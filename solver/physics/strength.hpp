@@ -55,14 +55,20 @@ inline Mat<D> deviatoric_stress_rate(const Mat<D>& grad_v, const Mat<D>& S, doub
 }
 
 // Before the force pass: sigma/rho^2 per particle and, with ArtStress, Monaghan's (2000)
-// artificial stress R/rho^2 (Gray, Monaghan & Swift 2001, eq. 2.13) with factor eps.
-template <int D, bool ArtStress>
+// artificial stress R/rho^2 (Gray, Monaghan & Swift 2001, eq. 2.13) with factor eps. With
+// Damage the deviator is (1 - D) S (Benz & Asphaug 1994); the damage pass before it has
+// already reduced a tensile p.
+template <int D, bool ArtStress, bool Damage = false>
 void stress_pass(ParticleSet<D>& ps, double art_eps) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double inv_rho2 = 1.0 / (ps.rho[i] * ps.rho[i]);
-    const Mat<D> sigma = total_stress<D>(ps.p[i], ps.S[i]);
+    Mat<D> sigma;
+    if constexpr (Damage)
+      sigma = total_stress<D>(ps.p[i], Mat<D>((1.0 - ps.damage[i]) * ps.S[i]));
+    else
+      sigma = total_stress<D>(ps.p[i], ps.S[i]);
     ps.sigma_rho2[i] = sigma * inv_rho2;
     if constexpr (ArtStress) ps.R_art[i] = artificial_stress<D>(sigma, art_eps) * inv_rho2;
   }
