@@ -32,14 +32,19 @@ double TimeIntegrator<D>::error_estimate(State<D>& s, double dt) const {
   // the position error they make in one step, energy against c^2, density relative.
   const auto& ps = s.ps;
   const auto sl = slots(s);
+  const Periodicity<D>& per = model_.periodicity();
   double err = 0.0;
   for (std::size_t k = 0; k < sl.size() && k < ypred_.size(); ++k) {
     const std::string name = sl[k].name;
     const std::size_t comps = sl[k].len / std::max<std::size_t>(ps.n, 1);
     for (std::size_t i = 0; i < ps.n; ++i) {
       double diff = 0.0, mag = 0.0;
+      const bool position = name == "x";
       for (std::size_t c = 0; c < comps; ++c) {
-        const double d = sl[k].y[i * comps + c] - ypred_[k][i * comps + c];
+        double d = sl[k].y[i * comps + c] - ypred_[k][i * comps + c];
+        // The predictor's positions were wrapped into a periodic box, the corrector's are not
+        // yet: compare by the minimum image, or a particle at a face errs by a box length.
+        if (position) d -= per.length[c] * std::rint(d * per.inv_length[c]);
         diff += d * d;
         mag += sl[k].y[i * comps + c] * sl[k].y[i * comps + c];
       }

@@ -15,6 +15,7 @@ struct State {
   // Not part of the state proper (never checkpointed): the derived fields (p, cs, rates,
   // a_grav, phi, ...) belong to the current positions. The integrator sets it after the
   // evaluation that ends each step, so diagnostics see the energies of the final positions.
+  // Whoever changes the state between steps (a drive, damping, a test) sets it to false.
   bool derived_current = false;
 };
 

@@ -287,6 +287,7 @@ bodies:
   int beyond = 0;
   while (s.t < t_end) {
     for (std::size_t i = 0; i < s.ps.n; ++i) s.ps.v[i] = e * Vec<2>(s.ps.x[i][0], -s.ps.x[i][1]);
+    s.derived_current = false;  // the drive changed v after the step's closing evaluation
     integ.step(s, t_end);
     for (std::size_t i = 0; i < s.ps.n; ++i) {
       const double seq = std::sqrt(3.0 * physics::j2_invariant<2>(s.ps.S[i]));
