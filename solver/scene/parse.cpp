@@ -80,6 +80,7 @@ void read_physics(YamlReader r, PhysicsConfig& p) {
   r.get("damage_growth", p.damage_growth, kDamageGrowth);
   r.get("gravity", p.gravity, kGravity);
   r.get("artificial_stress", p.artificial_stress);
+  r.get("stiffness_scale", p.stiffness_scale, in_left_open(0.0, 1.0));
   r.done();
   if (p.plasticity != Plasticity::none && !p.strength)
     r.fail("plasticity", "von_mises plasticity needs physics.strength: true, got strength off");
@@ -598,6 +599,14 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::string& li
   r.done();
 
   check_materials_for_physics(sc, mats);
+  if (sc.physics.stiffness_scale != 1.0)  // the reduced-stiffness technique (scene.hpp)
+    for (MaterialConfig& m : sc.materials) {
+      if (m.eos.type == EosType::ideal_gas) continue;
+      m.eos.K *= sc.physics.stiffness_scale;
+      m.eos.A *= sc.physics.stiffness_scale;
+      m.eos.B *= sc.physics.stiffness_scale;
+      m.shear_modulus *= sc.physics.stiffness_scale;
+    }
   if (sc.reference && (sc.reference->type == "uniform_sphere" || sc.reference->type == "kepler")) {
     YamlReader rr = r.section("reference");
     if (sc.physics.gravity == GravityMethod::none)

@@ -28,6 +28,10 @@ struct PhysicsConfig {
   DamageGrowth damage_growth = DamageGrowth::cube_root;
   GravityMethod gravity = GravityMethod::none;
   bool artificial_stress = false;
+  // Stiff, slow impacts: every solid material's moduli (K or A and B, the shear modulus) are
+  // multiplied by this factor, so sound is sqrt(factor) slower and the Courant step longer
+  // by 1/sqrt(factor); yield stresses and Weibull flaws stay. 1: the materials as given.
+  double stiffness_scale = 1.0;
 };
 
 struct SphConfig {
