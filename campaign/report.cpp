@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "campaign/store.hpp"
 #include "io/atomic_file.hpp"
 
 #ifndef ISPH_SOURCE_DIR
@@ -26,16 +27,6 @@ namespace isph::campaign {
 namespace fs = std::filesystem;
 
 namespace {
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nlohmann::json();
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return nlohmann::json();
-  }
-}
 
 std::string number_text(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");

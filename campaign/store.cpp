@@ -19,16 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nlohmann::json();
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return nlohmann::json();  // half-written by a tool that does not write atomically: as absent
-  }
-}
-
 template <class T>
 T get_or(const nlohmann::json& j, const char* key, T dflt) {
   if (!j.is_object() || !j.contains(key)) return dflt;
@@ -49,6 +39,16 @@ std::string iso_time(long t) {
 }
 
 }  // namespace
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nlohmann::json();  // half-written by a tool that does not write atomically: as absent
+  }
+}
 
 fs::path default_results(const Grid& g) { return fs::path("results") / g.name; }
 

@@ -62,6 +62,10 @@ void write_status(const std::filesystem::path& dir, const std::string& state, co
 // True when a process holds the run folder's lock (DIR/.lock, taken by sph run/resume).
 bool run_dir_busy(const std::filesystem::path& dir);
 
+// A JSON file's contents; null when absent or unreadable (half-written by a tool that does
+// not write atomically counts as absent).
+nlohmann::json read_json(const std::filesystem::path& p);
+
 std::string host_name();
 long now_epoch();
 

@@ -1,4 +1,5 @@
 #include "analysis/friends_of_friends.hpp"
+#include "tree/buckets.hpp"
 
 #include <algorithm>
 #include <array>
@@ -57,25 +58,12 @@ class ConcurrentUnionFind {
 constexpr std::uint32_t kBucket = 64;
 constexpr std::uint32_t kBlock = 32;
 
-template <int D> void collect_buckets(const std::vector<TreeNode<D>>& nodes, std::vector<std::int32_t>& out) {
-  std::array<std::int32_t, Octree<D>::kMaxStack> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const std::int32_t m = stack[--top];
-    const TreeNode<D>& nd = nodes[m];
-    if (nd.leaf() || nd.end - nd.begin <= kBucket) out.push_back(m);
-    else
-      for (int c = nd.n_children - 1; c >= 0; --c) stack[top++] = nd.first_child + c;
-  }
-}
-
 // Joins every pair of friends among the tree's particles (tree slots).
 template <int D> void link_pairs(const Octree<D>& tree, double half_link, ConcurrentUnionFind& uf) {
   const auto& nodes = tree.nodes();
   if (nodes.empty()) return;
   std::vector<std::int32_t> buckets;
-  collect_buckets<D>(nodes, buckets);
+  collect_buckets<D>(nodes, kBucket, buckets);
   const Vec<D>* xs = tree.positions().data();
   const double* hs = tree.smoothing().data();
   const std::ptrdiff_t n_buckets = static_cast<std::ptrdiff_t>(buckets.size());

@@ -1,4 +1,5 @@
 #include "physics/gravity.hpp"
+#include "tree/buckets.hpp"
 
 #include <omp.h>
 
@@ -16,21 +17,6 @@ namespace {
 // Targets per tree walk: the largest nodes with at most kBucket particles. Larger buckets
 // walk less but, judged by their worst-placed particle, open more nodes (bench_gravity).
 constexpr std::uint32_t kBucket = 32;
-
-template <int D> void collect_buckets(const std::vector<TreeNode<D>>& nodes, std::vector<std::int32_t>& out) {
-  out.clear();
-  if (nodes.empty()) return;
-  std::array<std::int32_t, Octree<D>::kMaxStack> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const std::int32_t m = stack[--top];
-    const TreeNode<D>& nd = nodes[m];
-    if (nd.leaf() || nd.end - nd.begin <= kBucket) out.push_back(m);
-    else
-      for (int c = nd.n_children - 1; c >= 0; --c) stack[top++] = nd.first_child + c;
-  }
-}
 
 // One thread's interaction lists, kept across calls.
 struct WalkLists {
@@ -111,7 +97,7 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
   a.resize(n);
   phi.resize(n);
   std::vector<std::int32_t> buckets;
-  collect_buckets<D>(nodes, buckets);
+  collect_buckets<D>(nodes, kBucket, buckets);
   const Vec<D>* xs = tree.positions().data();
   const double* hs = tree.smoothing().data();
   const double* ms = moments.mass_sorted().data();

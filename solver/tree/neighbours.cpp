@@ -1,4 +1,5 @@
 #include "tree/neighbours.hpp"
+#include "tree/buckets.hpp"
 
 #include <omp.h>
 
@@ -59,26 +60,11 @@ ThreadLists& thread_lists() {
 constexpr std::uint32_t kBucket = 64;
 constexpr std::uint32_t kBlock = 32;
 
-// The buckets, in curve order.
-template <int D> void collect_buckets(const std::vector<TreeNode<D>>& nodes, std::vector<std::int32_t>& out) {
-  out.clear();
-  std::array<std::int32_t, Octree<D>::kMaxStack> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const std::int32_t m = stack[--top];
-    const TreeNode<D>& nd = nodes[m];
-    if (nd.leaf() || nd.end - nd.begin <= kBucket) out.push_back(m);
-    else
-      for (int c = nd.n_children - 1; c >= 0; --c) stack[top++] = nd.first_child + c;
-  }
-}
-
 template <int D, bool Periodic>
 void search(const Octree<D>& tree, double support, const Periodicity<D>& per, NeighbourList& out) {
   const auto& nodes = tree.nodes();
   std::vector<std::int32_t> buckets;
-  collect_buckets<D>(nodes, buckets);
+  collect_buckets<D>(nodes, kBucket, buckets);
   const Vec<D>* xs = tree.positions().data();
   const double* hs = tree.smoothing().data();
   const std::uint32_t* index = tree.index().data();
