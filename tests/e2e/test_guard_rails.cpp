@@ -14,42 +14,12 @@
 #include <sstream>
 #include <string>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
+using namespace e2e;
 
 namespace {
-
-const std::string kSph = std::string(ISPH_BIN_DIR) + "/sph";
-
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r{0, ""};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (fgets(buf, sizeof buf, p)) r.out += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("isph_guard_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Two discs; @B@ is the second body's extra keys (position, fixed, ...).
 const char* kTwoDiscs = R"(scene: guard-discs

@@ -12,35 +12,12 @@
 #include <sstream>
 #include <string>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
+using namespace e2e;
 
 namespace {
-
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r{0, ""};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (fgets(buf, sizeof buf, p)) r.out += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
-
-const std::string kSph = std::string(ISPH_BIN_DIR) + "/sph";
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("isph_e2e_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 const char* kTinySod = R"(scene: tiny-sod
 dimensions: 1
