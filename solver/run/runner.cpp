@@ -368,7 +368,9 @@ class Runner {
       else if (now_s() - last_ckpt_wall_ >= scene_.output.checkpoint_every_wall)
         write_checkpoint_now("wall clock");
       log_->progress(s_.t, end, s_.step, now_s() - wall0_);
-      if (now_s() - last_status > 10.0) {
+      // status.json (progress, heartbeat) every 2 s: what `campaign status` and its live view
+      // show; a small file written atomically, far below a step's cost at any useful N.
+      if (now_s() - last_status > 2.0) {
         write_status("running", "");
         last_status = now_s();
       }
