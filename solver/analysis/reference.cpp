@@ -11,11 +11,6 @@
 namespace isph {
 namespace {
 
-// Exact Riemann solution along x, with the interface at x0. In a domain periodic along x the
-// tube holds two interfaces, x0 and x0 + L/2, the second the mirror image of the first.
-template <int D>
-ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, double t);
-
 // Norms of rho, v_x and p against an exact state per particle.
 template <int D, class Exact>
 ReferenceErrors profile_errors(const ReferenceConfig& rc, const ParticleSet<D>& ps, Exact exact) {
@@ -47,6 +42,8 @@ ReferenceErrors profile_errors(const ReferenceConfig& rc, const ParticleSet<D>& 
   return r;
 }
 
+// Exact Riemann solution along x, with the interface at x0. In a domain periodic along x the
+// tube holds two interfaces, x0 and x0 + L/2, the second the mirror image of the first.
 template <int D>
 ReferenceErrors riemann_errors(const Scene& scene, const ParticleSet<D>& ps, double t) {
   const auto& rc = *scene.reference;

@@ -1,5 +1,6 @@
 #pragma once
 // Kernel gradient and the one run-time -> compile-time switch over kernel types.
+#include <cmath>
 #include <utility>
 
 #include "core/vec.hpp"
@@ -29,6 +30,13 @@ template <class F> decltype(auto) dispatch_kernel(KernelType k, F&& f) {
 // Support radius in units of h; 2 for every kernel here.
 inline double kernel_support(KernelType k) {
   return dispatch_kernel(k, [](auto kern) { return decltype(kern)::support; });
+}
+
+// Neighbours within the support of a particle in the bulk of a lattice with h = eta times
+// the spacing: the volume of the support sphere (rod, disc) in lattice cells.
+inline double expected_neighbours(KernelType k, double eta, int dimensions) {
+  const double r = kernel_support(k) * eta;
+  return dimensions == 1 ? 2.0 * r : dimensions == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
 }
 
 }  // namespace isph

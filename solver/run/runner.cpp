@@ -102,8 +102,7 @@ class Runner {
   Runner(const Scene& scene, const RunOptions& opt)
       : scene_(scene), opt_(opt), model_(scene), integ_(model_), inject_(nan_injection_from_env()) {
     // Neighbour bounds: the scene's, or from the kernel's expected count in the bulk.
-    const double r = kernel_support(scene.sph.kernel) * scene.sph.eta;
-    const double expected = D == 1 ? 2.0 * r : D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+    const double expected = expected_neighbours(scene.sph.kernel, scene.sph.eta, D);
     nb_min_ = scene.sph.neighbours_min > 0 ? scene.sph.neighbours_min : std::max(1L, std::lround(0.1 * expected));
     nb_max_ = scene.sph.neighbours_max > 0 ? scene.sph.neighbours_max : std::lround(5.0 * expected);
   }

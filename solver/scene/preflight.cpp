@@ -64,9 +64,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const FieldGroups& groups) {
   if (groups.damage) integrated += 1;
   per += (scene.time.integrator == Integrator::rk2_adaptive ? 3.0 : 2.0) * 8.0 * integrated;
   // Neighbour list: the kernel's expected count within its support (eta spacings per h).
-  const double r = kernel_support(scene.sph.kernel) * scene.sph.eta;
-  const double nb = D == 1 ? 2.0 * r : D == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-  per += 4.0 * nb + 8.0;
+  per += 4.0 * expected_neighbours(scene.sph.kernel, scene.sph.eta, D) + 8.0;
   // Flaws: ln N thresholds per brittle particle.
   if (groups.damage) per += 8.0 * std::log(std::max(n, 2.0)) + 8.0;
   // The octree, about one node (bounds, moments) per 4 particles.

@@ -13,31 +13,6 @@ using namespace campaign_test;
 
 namespace {
 
-// Rows of a CSV file with a header, as name -> value (double quotes around a cell allowed).
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::vector<std::string> header;
-  for (const std::string& line : lines(slurp(p))) {
-    std::vector<std::string> cells;
-    std::string cur;
-    bool quoted = false;
-    for (char c : line) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) cells.push_back(cur), cur.clear();
-      else cur += c;
-    }
-    cells.push_back(cur);
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 struct Case {
   const char* grid;
   std::size_t jobs;

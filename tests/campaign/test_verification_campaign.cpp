@@ -18,19 +18,8 @@ std::vector<std::map<std::string, std::string>> run_verification(const std::stri
   const Result r = run_campaign(
       {"run", grid, "--results", (dir / "r").string(), "--jobs", "2", "--threads-per-job", "1", "--progress", "none"});
   EXPECT_EQ(r.status, 0) << r.out;
-  std::vector<std::map<std::string, std::string>> rows;
-  std::vector<std::string> header;
-  for (const std::string& line : lines(slurp(dir / "r" / "verification.csv"))) {
-    const auto cells = split(line, ',');
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    EXPECT_EQ(row["state"], "done") << line;
-    rows.push_back(row);
-  }
+  const auto rows = read_csv(dir / "r" / "verification.csv");
+  for (const auto& row : rows) EXPECT_EQ(row.at("state"), "done") << row.at("job_id");
   return rows;
 }
 
