@@ -65,7 +65,7 @@ void run_bench(benchmark::State& st, const std::string& physics, const std::stri
   const double n = static_cast<double>(s.ps.n);
   st.counters["N"] = n;
   st.counters["neighbours"] = nb / n;
-  st.counters["bytes_per_particle"] = double(s.ps.bytes() + model.neighbours().bytes()) / n;
+  st.counters["bytes_per_particle"] = double(s.ps.bytes() + model.neighbour_bytes()) / n;
   st.counters["updates_per_s"] = benchmark::Counter(n * steps, benchmark::Counter::kIsRate);
   st.counters["s_per_particle_step"] =
       benchmark::Counter(n * steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

@@ -117,7 +117,7 @@ int check_dim(const Scene& sc) {
   double nb = 0.0;
   for (auto c : s.ps.n_neighbours) nb += c;
   nb = n ? nb / n : 0.0;
-  const double bytes = double(s.ps.bytes() + model.neighbours().bytes());
+  const double bytes = double(s.ps.bytes() + model.neighbour_bytes());
   std::printf("scene: %s (%s)\n", sc.name.c_str(), sc.source_file.c_str());
   std::printf("dimensions: %d\n", D);
   std::printf("particles: %zu\n", n);

@@ -101,6 +101,12 @@ void TimeIntegrator<D>::check_finite(State<D>& s) const {
 }
 
 template <int D>
+void TimeIntegrator<D>::sort_particles(State<D>& s) {
+  reorder_along_curve(s);
+  model_.invalidate_neighbours();  // the candidate lists hold the old indices
+}
+
+template <int D>
 StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   const auto& tc = model_.scene().time;
   const bool adaptive = tc.integrator == Integrator::rk2_adaptive;
@@ -109,7 +115,7 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
 
   // Step 0 sorts and evaluates; later steps start from the evaluation that ended the step
   // before (or, after a restart, evaluate the checkpointed state, which was sorted then).
-  if (s.step == 0) reorder_along_curve(s);
+  if (s.step == 0) sort_particles(s);
   if (s.step == 0 || !s.derived_current) model_.derivatives(s);
   rep.choice = model_.time_step(s);
   if (adaptive && s.dt_next > 0.0) rep.choice.take(s.dt_next, StepLimit::adaptive, -1);
@@ -186,7 +192,7 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   // diagnostics then take the potential energy there, not at the predictor's positions.
   // The leapfrog keeps the rates of its one evaluation (at the final positions already) and
   // refreshes only the EOS.
-  if (s.step % kReorderEvery == 0) reorder_along_curve(s);
+  if (s.step % kReorderEvery == 0) sort_particles(s);
   if (leapfrog) model_.equation_of_state(s);
   else model_.derivatives(s);
   s.derived_current = true;

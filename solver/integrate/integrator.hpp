@@ -37,6 +37,8 @@ class TimeIntegrator {
 
   // Throws RunError naming the particle, field and step if any state value is not finite.
   void check_finite(State<D>& s) const;
+  // Sort along the Morton curve (integrate/reorder.hpp); the model searches neighbours afresh.
+  void sort_particles(State<D>& s);
 
  private:
   struct Slot {

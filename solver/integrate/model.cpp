@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+
 #include "integrate/model.hpp"
 #include "physics/plasticity.hpp"
 #include "scene/field_groups.hpp"
@@ -43,6 +44,7 @@ Model<D>::Model(const Scene& scene) : scene_(scene) {
     per_ = Periodicity<D>::open();
   }
   support_ = kernel_support(scene.sph.kernel);
+  finder_ = NeighbourFinder<D>(support_, scene.sph.neighbours_skin, per_);
   force_params_.alpha = scene.sph.alpha;
   force_params_.beta = scene.sph.beta;
   force_params_.per = per_;
@@ -63,8 +65,7 @@ std::vector<std::string> Model<D>::pass_names() const {
 
 template <int D>
 void Model<D>::find_neighbours(State<D>& s) {
-  tree_.build(s.ps.x, s.ps.h);
-  isph::find_neighbours(tree_, s.ps.x, s.ps.h, support_, per_, nl_);
+  finder_.update(tree_, s.ps.x, s.ps.h, scene_.physics.gravity != GravityMethod::none, nl_);
 }
 
 template <int D>

@@ -14,6 +14,7 @@
 #include "scene/scene.hpp"
 #include "tree/neighbours.hpp"
 #include "tree/octree.hpp"
+#include "tree/verlet_list.hpp"
 
 namespace isph {
 
@@ -57,6 +58,15 @@ class Model {
   void update_smoothing_lengths(State<D>& s) const;
   // Wrap positions into a periodic domain.
   void wrap_positions(State<D>& s) const;
+  // The particles were permuted: the next evaluation searches its neighbours afresh.
+  void invalidate_neighbours() { finder_.invalidate(); }
+  // Searches made, and evaluations that reused the candidate lists (sph.neighbours.skin).
+  long neighbour_searches() const { return finder_.searches(); }
+  long neighbour_reuses() const { return finder_.reuses(); }
+  // Wall time of the tree builds and searches within the neighbours pass (the rest filters).
+  double neighbour_search_seconds() const { return finder_.search_seconds(); }
+  // Bytes of the neighbour lists (with the candidates when they live across evaluations).
+  std::size_t neighbour_bytes() const { return nl_.bytes() + finder_.bytes(); }
 
  private:
   void build_passes();
@@ -75,6 +85,7 @@ class Model {
   NeighbourList nl_;
   physics::ForceParams<D> force_params_;
   double support_ = 2.0;
+  NeighbourFinder<D> finder_;
   std::vector<Pass<D>> passes_;
 };
 

@@ -548,7 +548,7 @@ class Runner {
     j["mean_neighbours"] = mean_neighbours();
     j["mean_h"] = mean_h();
     j["neighbour_warnings"] = neighbour_warnings_;
-    j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbours().bytes()) / s_.ps.n : 0.0;
+    j["bytes_per_particle"] = s_.ps.n ? double(s_.ps.bytes() + model_.neighbour_bytes()) / s_.ps.n : 0.0;
     if (scene_.impact) {
       j["impact"] = impact_record(*scene_.impact);
       if (auto sc = scaling_record(*scene_.impact, scene_.gravity.G); !sc.is_null()) j["scaling"] = sc;
@@ -568,6 +568,9 @@ class Runner {
     nlohmann::json passes;
     for (const auto& p : model_.passes()) passes[p.name] = {{"seconds", p.seconds}, {"calls", p.calls}};
     j["passes"] = passes;
+    j["neighbour_searches"] = model_.neighbour_searches();
+    j["neighbour_reuses"] = model_.neighbour_reuses();
+    j["neighbour_search_s"] = model_.neighbour_search_seconds();
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;
     write_text_atomic(opt_.out_dir / "result.json", j.dump(2) + "\n");

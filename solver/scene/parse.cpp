@@ -123,6 +123,7 @@ void read_sph(YamlReader r, SphConfig& s) {
   nb.get("min", s.neighbours_min, non_negative);
   nb.get("max", s.neighbours_max, non_negative);
   nb.get("check_every", s.neighbours_check_every, at_least(1));
+  nb.get("skin", s.neighbours_skin, in_closed(0.0, 1.0));
   nb.done();
   if (s.neighbours_max > 0 && s.neighbours_min > s.neighbours_max)
     nb.fail("min", "expected min <= max (" + std::to_string(s.neighbours_max) + "), got " +

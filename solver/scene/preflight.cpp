@@ -74,7 +74,15 @@ MemoryEstimate estimate_memory(const Scene& scene, const FieldGroups& groups) {
   if (groups.damage) integrated += 1;
   per += (scene.time.integrator == Integrator::rk2_adaptive ? 3.0 : 2.0) * 8.0 * integrated;
   // Neighbour list: the kernel's expected count within its support (eta spacings per h).
-  per += 4.0 * expected_neighbours(scene.sph.kernel, scene.sph.eta, D) + 8.0;
+  const double nb = expected_neighbours(scene.sph.kernel, scene.sph.eta, D);
+  per += 4.0 * nb + 8.0;
+  // The search's per-thread buffers hold its lists once more (who, start: 12 bytes); with a
+  // skin those are the candidates, out to (1 + skin) times the support, and the positions and
+  // smoothing lengths of their build are kept.
+  const double skin = scene.sph.neighbours_skin;
+  const double cand = nb * std::pow(1.0 + skin, D);
+  per += 4.0 * cand + 12.0;
+  if (skin > 0.0) per += 4.0 * cand + 8.0 + 8.0 * (D + 1);
   // Flaws: ln N thresholds per brittle particle.
   if (groups.damage) per += 8.0 * std::log(std::max(n, 2.0)) + 8.0;
   // The octree, about one node (bounds, moments) per 4 particles.

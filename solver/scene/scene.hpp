@@ -52,6 +52,9 @@ struct SphConfig {
   // Neighbour census (guard rail): bounds on the neighbour count, 0 = from the kernel's
   // expected count (min a tenth of it, max five times), checked every check_every steps.
   long neighbours_min = 0, neighbours_max = 0, neighbours_check_every = 100;
+  // Candidate lists searched out to support (1 + skin) h and kept across evaluations until a
+  // particle has moved or grown enough (tree/verlet_list.hpp); 0: a fresh search every time.
+  double neighbours_skin = 0.1;
   GradientCorrection gradient_correction = GradientCorrection::strain_rate;  // strength only
 };
 

@@ -10,6 +10,7 @@
 #include "tree/morton.hpp"
 #include "tree/neighbours.hpp"
 #include "tree/octree.hpp"
+#include "tree/verlet_list.hpp"
 
 using namespace isph;
 
@@ -348,4 +349,123 @@ TEST(NeighbourSearch, PeriodicSupportNearHalfTheBox) {
   std::vector<double> h1(x1.size());
   for (auto& v : h1) v = f(rng);
   expect_equals_brute_force<1>(x1, h1, unit_box<1>({true, true, true}));
+}
+
+// ---- Verlet lists (candidates with a skin, kept across evaluations) ---------------------------
+
+namespace {
+
+template <int D>
+std::vector<std::vector<std::uint32_t>> lists_of(const NeighbourList& nl) {
+  std::vector<std::vector<std::uint32_t>> out(nl.offset.size() - 1);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].assign(nl.index.begin() + nl.offset[i], nl.index.begin() + nl.offset[i + 1]);
+  return out;
+}
+
+// Moves every particle by `move` times the largest displacement the list tolerates
+// (support skin / 4 of its h at the build), in a random direction, and grows every h by a
+// random factor up to `grow` of the tolerated (1 + skin / 2); then checks stale() and, when
+// not stale, that the filtered lists are the brute-force lists.
+template <int D>
+void verlet_case(Cloud<D> c, const Periodicity<D>& per, double skin, unsigned seed) {
+  Octree<D> tree;
+  tree.build(c.x, c.h);
+  VerletList<D> vl(2.0, skin, per);
+  EXPECT_TRUE(vl.stale(c.x, c.h));  // never built
+  vl.rebuild(tree, c.x, c.h);
+  EXPECT_FALSE(vl.stale(c.x, c.h));
+  const auto hb = c.h;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int round = 0; round < 3; ++round) {
+    auto x = c.x;
+    auto h = c.h;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Vec<D> dir;
+      for (int k = 0; k < D; ++k) dir[k] = g(rng);
+      x[i] += (0.99 * u(rng) * 0.25 * 2.0 * skin * hb[i] / dir.norm()) * dir;
+      h[i] = hb[i] * (round == 0 ? 1.0 : 1.0 + 0.99 * 0.5 * skin * u(rng));
+    }
+    ASSERT_FALSE(vl.stale(x, h)) << "round " << round;
+    NeighbourList nl;
+    vl.filter(x, h, nl);
+    const auto ref = brute_force<D>(x, h, 2.0, per);
+    const auto got = lists_of<D>(nl);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      ASSERT_EQ(got[i], ref[i]) << "D " << D << " round " << round << " particle " << i;
+      total += ref[i].size();
+    }
+    EXPECT_GT(total, x.size());
+  }
+  // One particle past the tolerated move, or one h past the tolerated growth: stale.
+  auto x = c.x;
+  x[x.size() / 2][0] += 1.01 * 0.25 * 2.0 * skin * hb[x.size() / 2];
+  EXPECT_TRUE(vl.stale(x, c.h));
+  auto h = c.h;
+  h[3] *= 1.0 + 0.51 * skin;
+  EXPECT_TRUE(vl.stale(c.x, h));
+  EXPECT_TRUE(vl.stale(std::vector<Vec<D>>(c.x.begin() + 1, c.x.end()), std::vector<double>(c.h.begin() + 1, c.h.end())));
+  vl.invalidate();
+  EXPECT_TRUE(vl.stale(c.x, c.h));
+}
+
+}  // namespace
+
+TEST(VerletList, FilteredListsEqualBruteForceWhileNotStale) {
+  verlet_case<1>(perturbed_lattice<1>(400, 1.2, 31), Periodicity<1>::open(), 0.1, 1);
+  verlet_case<2>(perturbed_lattice<2>(36, 1.2, 32), Periodicity<2>::open(), 0.1, 2);
+  verlet_case<3>(perturbed_lattice<3>(12, 1.2, 33), Periodicity<3>::open(), 0.1, 3);
+  verlet_case<3>(perturbed_lattice<3>(12, 1.2, 34), Periodicity<3>::open(), 0.3, 4);
+}
+
+TEST(VerletList, FilteredListsEqualBruteForcePeriodic) {
+  verlet_case<1>(perturbed_lattice<1>(400, 1.2, 35), unit_box<1>({true, false, false}), 0.1, 5);
+  verlet_case<2>(perturbed_lattice<2>(36, 1.2, 36), unit_box<2>({true, true, false}), 0.1, 6);
+  verlet_case<3>(perturbed_lattice<3>(12, 1.2, 37), unit_box<3>({true, false, true}), 0.2, 7);
+}
+
+TEST(VerletList, ThreadCountIndependent) {
+  const auto c = perturbed_lattice<3>(14, 1.2, 38);
+  Octree<3> t;
+  t.build(c.x, c.h);
+  const int saved = omp_get_max_threads();
+  NeighbourList one, two;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    VerletList<3> vl(2.0, 0.1, Periodicity<3>::open());
+    vl.rebuild(t, c.x, c.h);
+    vl.filter(c.x, c.h, threads == 1 ? one : two);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.offset, two.offset);
+  EXPECT_EQ(one.index, two.index);
+}
+
+TEST(NeighbourFinder, FallsBackToFreshSearchesInAFastFlowAndStaysExact) {
+  // Every evaluation moves all particles by 0.1 h (more than the 0.05 h a skin of 0.1
+  // tolerates): lists never live, so after two short lives it searches afresh for 32
+  // evaluations, then tries a list again; failing again, it searches afresh for 64. Slow
+  // motion afterwards: lists are reused once that spell is over.
+  auto c = perturbed_lattice<3>(10, 1.2, 41);
+  const auto per = unit_box<3>({true, true, true});
+  NeighbourFinder<3> nf(2.0, 0.1, per);
+  Octree<3> tree;
+  NeighbourList nl;
+  long evals = 0;
+  auto step = [&](double move) {
+    for (std::size_t i = 0; i < c.x.size(); ++i) c.x[i][0] += move * c.h[i];
+    nf.update(tree, c.x, c.h, false, nl);
+    ++evals;
+    const auto ref = brute_force<3>(c.x, c.h, 2.0, per);
+    const auto got = lists_of<3>(nl);
+    for (std::size_t i = 0; i < c.x.size(); ++i) ASSERT_EQ(got[i], ref[i]) << "evaluation " << evals << " particle " << i;
+  };
+  for (int k = 0; k < 40; ++k) step(0.1);
+  EXPECT_EQ(nf.reuses(), 0);
+  EXPECT_EQ(nf.searches(), evals);
+  for (int k = 0; k < 100; ++k) step(0.002);  // the first 60 still in the second spell
+  EXPECT_GT(nf.reuses(), 30);
+  EXPECT_EQ(nf.searches() + nf.reuses(), evals);
 }
