@@ -16,6 +16,7 @@
 
 #include "kernels/kernel.hpp"
 #include "particles/particle_set.hpp"
+#include "physics/force_params.hpp"
 #include "physics/gradient_correction.hpp"
 #include "physics/options.hpp"
 #include "physics/viscosity.hpp"
@@ -24,13 +25,93 @@
 
 namespace isph::physics {
 
-template <int D>
-struct ForceParams {
-  double alpha = 1.0, beta = 2.0;  // viscosity
-  double art_n = 4.0;              // artificial stress exponent n (Monaghan 2000)
-  double art_w_dp = 1.0;           // 1 / W(dp, h) at h = 1, dp = h / eta the mean spacing
-  Periodicity<D> per;
-};
+// The hydro pair loop (sigma = -p I) written for the compiler's vector units: plain scalars
+// over the arrays, no Eigen temporaries, the neighbour loop an `omp simd` reduction (check
+// with ISPH_VECTORIZE_REPORT). The same equations as the solid loop below with S = 0; the
+// lanes sum the neighbours in another order, so results differ from a scalar loop at
+// round-off only, and are the same for any thread count (each particle's sums are its own).
+// Measured on the 3-D Sod tube (32,768 particles, 119 neighbours, one thread): the force
+// pass 13.9 s scalar, 13.2 s here in the portable build (SSE2, two lanes), 11.2 s with
+// -march=native (AVX-512). The solid loop written the same way vectorised (eight lanes) but
+// ran no faster than this Eigen one (6.3 s against 6.0 s on 115,712 particles, 13 steps):
+// its 20 gathered loads a pair, not the arithmetic, bound it; it was not kept.
+template <int D, class K>
+void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
+  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const double* x = ps.x.data()->data();
+  const double* v = ps.v.data()->data();
+  const double* m = ps.m.data();
+  const double* rho = ps.rho.data();
+  const double* h = ps.h.data();
+  const double* p = ps.p.data();
+  const double* cs = ps.cs.data();
+  const std::uint64_t* off = nl.offset.data();
+  const std::uint32_t* idx = nl.index.data();
+  double L[3] = {0.0, 0.0, 0.0}, iL[3] = {0.0, 0.0, 0.0};
+  for (int a = 0; a < D; ++a) {
+    L[a] = fp.per.length[a];
+    iL[a] = fp.per.inv_length[a];
+  }
+  const double alpha = fp.alpha, beta = fp.beta;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double xi[3], vi[3];
+    for (int a = 0; a < 3; ++a) {
+      xi[a] = a < D ? x[D * i + a] : 0.0;
+      vi[a] = a < D ? v[D * i + a] : 0.0;
+    }
+    const double hi = h[i], ci = cs[i], rhoi = rho[i];
+    const double Pi = p[i] / (rhoi * rhoi);
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, du = 0.0, drho = 0.0, vsig = ci;
+#pragma omp simd reduction(+ : a0, a1, a2, du, drho) reduction(max : vsig)
+    for (std::uint64_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t j = idx[k];
+      // Components as named scalars (a local array's initialisation stops the vectoriser).
+      double dx0 = xi[0] - x[D * j], dx1 = 0.0, dx2 = 0.0;
+      dx0 -= L[0] * std::rint(dx0 * iL[0]);  // minimum image (identity on open axes)
+      const double dv0 = vi[0] - v[D * j];
+      double dv1 = 0.0, dv2 = 0.0;
+      if constexpr (D >= 2) {
+        dx1 = xi[1] - x[D * j + 1];
+        dx1 -= L[1] * std::rint(dx1 * iL[1]);
+        dv1 = vi[1] - v[D * j + 1];
+      }
+      if constexpr (D >= 3) {
+        dx2 = xi[2] - x[D * j + 2];
+        dx2 -= L[2] * std::rint(dx2 * iL[2]);
+        dv2 = vi[2] - v[D * j + 2];
+      }
+      const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+      const double vdotx = dv0 * dx0 + dv1 * dx1 + dv2 * dx2;
+      const double r = std::sqrt(r2);
+      const double hj = h[j];
+      const double dw = 0.5 * (K::template dWdr<D>(r, hi) + K::template dWdr<D>(r, hj));
+      const double s = r > 0.0 ? dw / r : 0.0;  // grad W = s dx
+      const double h_ij = 0.5 * (hi + hj);
+      const double mu = viscosity_mu(vdotx, r2, h_ij);
+      const double pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), alpha, beta);
+      const double mj = m[j];
+      const double Pj = p[j] / (rho[j] * rho[j]);
+      const double f = mj * (Pi + Pj + pi_ij) * s;
+      a0 -= f * dx0;
+      a1 -= f * dx1;
+      a2 -= f * dx2;
+      const double dvgW = s * vdotx;
+      du += mj * (Pi + 0.5 * pi_ij) * dvgW;
+      drho += mj * dvgW;
+      vsig = std::max(vsig, signal_velocity(ci, cs[j], vdotx, r));
+    }
+    Vec<D> acc;
+    acc[0] = a0;
+    if constexpr (D >= 2) acc[1] = a1;
+    if constexpr (D >= 3) acc[2] = a2;
+    ps.dv[i] = acc;
+    ps.du[i] = du;
+    ps.drho[i] = drho;
+    ps.vsig[i] = vsig;
+    ps.n_neighbours[i] = static_cast<std::int32_t>(off[i + 1] - off[i]);
+  }
+}
 
 // Flags chosen once per run: Strength uses the full stress tensor and gathers the velocity
 // gradient; ArtStress adds Monaghan's (2000) anti-clumping term, and its work to du, half to
@@ -45,26 +126,24 @@ struct ForceParams {
 //    momentum, continuity and velocity gradient are exact for linear fields, the pair force
 //    stays antisymmetric and du is still its work. The viscosity and the artificial stress
 //    keep the plain gradient.
-template <int D, class K, bool Strength, bool ArtStress, GradientCorrection Corr = GradientCorrection::none>
-void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
+template <int D, class K, bool ArtStress, GradientCorrection Corr>
+void solid_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
   const auto* x = ps.x.data();
   const auto* v = ps.v.data();
   const double* m = ps.m.data();
   const double* rho = ps.rho.data();
   const double* h = ps.h.data();
-  const double* p = ps.p.data();
   const double* cs = ps.cs.data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec<D> xi = x[i], vi = v[i];
     const double hi = h[i], ci = cs[i], rhoi = rho[i];
-    const double Pi = p[i] / (rhoi * rhoi);
     Vec<D> acc = Vec<D>::Zero();
     Mat<D> gv = Mat<D>::Zero();
     Mat<D> gx = Mat<D>::Zero();  // M_i (strain_rate)
-    Mat<D> si, Li;
-    if constexpr (Strength) si = ps.sigma_rho2[i];
+    const Mat<D> si = ps.sigma_rho2[i];
+    Mat<D> Li;
     if constexpr (Corr == GradientCorrection::full) Li = ps.grad_corr[i];
     double du = 0.0, drho = 0.0, vsig = ci;
     const std::uint64_t b = nl.offset[i], e = nl.offset[i + 1];
@@ -83,7 +162,7 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
       const double pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), fp.alpha, fp.beta);
       const double mj = m[j];
       const double dvgW = dv.dot(gW);
-      if constexpr (Strength) {
+      {
         Vec<D> gWi = gW, gWj = gW;  // grad W for particle i's terms and for the neighbour's stress
         if constexpr (Corr == GradientCorrection::full) {
           gWi = Li * gW;
@@ -101,11 +180,6 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
         drho += mj * dv.dot(gWi);
         gv -= (mj / rho[j]) * dv * gWi.transpose();
         if constexpr (Corr == GradientCorrection::strain_rate) gx -= (mj / rho[j]) * dx * gW.transpose();
-      } else {
-        const double Pj = p[j] / (rho[j] * rho[j]);
-        acc -= mj * (Pi + Pj + pi_ij) * gW;
-        du += mj * (Pi + 0.5 * pi_ij) * dvgW;
-        drho += mj * dvgW;
       }
       vsig = std::max(vsig, signal_velocity(ci, cs[j], vdotx, r));
     }
@@ -116,8 +190,14 @@ void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D
     ps.n_neighbours[i] = static_cast<std::int32_t>(e - b);
     if constexpr (Corr == GradientCorrection::strain_rate)
       if (std::abs(gx.determinant()) > kCorrectionMinDet) gv = (gv * gx.inverse()).eval();
-    if constexpr (Strength) ps.grad_v[i] = gv;
+    ps.grad_v[i] = gv;
   }
+}
+
+template <int D, class K, bool Strength, bool ArtStress, GradientCorrection Corr = GradientCorrection::none>
+void force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
+  if constexpr (Strength) solid_force_pass<D, K, ArtStress, Corr>(ps, nl, fp);
+  else hydro_force_pass<D, K>(ps, nl, fp);
 }
 
 }  // namespace isph::physics
