@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "integrate/model.hpp"
+#include "physics/balsara.hpp"
 #include "physics/damage.hpp"
 #include "physics/density.hpp"
 #include "physics/force_pass.hpp"
@@ -66,6 +67,12 @@ void Model<D>::build_passes() {
           return std::function<void(State<D>&)>(
               [this](State<D>& s) { physics::gradient_correction_pass<D, K>(s.ps, nl_, per_); });
         }));
+  if (groups_.balsara)  // |div v|, |curl v| -> the viscosity factor (needs rho, and cs from the eos)
+    add("balsara", dispatch_kernel(sc.sph.kernel, [this](auto k) {
+          using K = decltype(k);
+          return std::function<void(State<D>&)>(
+              [this](State<D>& s) { physics::balsara_pass<D, K>(s.ps, nl_, per_); });
+        }));
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);
         using GC = GradientCorrection;
@@ -82,7 +89,9 @@ void Model<D>::build_passes() {
         using None = std::integral_constant<GC, GC::none>;
         using Rate = std::integral_constant<GC, GC::strain_rate>;
         using Full = std::integral_constant<GC, GC::full>;
-        if (!sc.physics.strength)
+        if (!sc.physics.strength && groups_.balsara)
+          f = [this](State<D>& s) { physics::hydro_force_pass<D, K, true>(s.ps, nl_, force_params_); };
+        else if (!sc.physics.strength)
           f = [this](State<D>& s) { physics::force_pass<D, K, false, false>(s.ps, nl_, force_params_); };
         else if (c == GC::none) art ? solid(On{}, None{}) : solid(Off{}, None{});
         else if (c == GC::strain_rate) art ? solid(On{}, Rate{}) : solid(Off{}, Rate{});

@@ -43,6 +43,7 @@ struct ParticleSet {
   std::vector<double> flaw_eps;
   std::vector<Vec<D>> a_grav;                      // groups.gravity
   std::vector<double> phi;                         // groups.gravity
+  std::vector<double> balsara;                     // groups.balsara: f = |div v| / (|div v| + |curl v| + eps)
 
   // The registry. f(desc, vector&) for each allocated field, in a fixed order.
   template <class F>
@@ -90,6 +91,9 @@ struct ParticleSet {
       f(FieldDesc{"flaw_offset", none, "index of the particle's first threshold in flaw_eps", true, false},
         flaw_offset);
     }
+    if (groups.balsara)
+      f(FieldDesc{"balsara", none, "Balsara viscosity factor |div v| / (|div v| + |curl v| + 1e-4 c/h)", false, true},
+        balsara);
     if (groups.gravity) {
       f(FieldDesc{"a_grav", acceleration, "gravitational acceleration", false, true}, a_grav);
       f(FieldDesc{"phi", "J/kg", "gravitational potential", false, false}, phi);

@@ -35,7 +35,9 @@ namespace isph::physics {
 // -march=native (AVX-512). The solid loop written the same way vectorised (eight lanes) but
 // ran no faster than this Eigen one (6.3 s against 6.0 s on 115,712 particles, 13 steps):
 // its 20 gathered loads a pair, not the arithmetic, bound it; it was not kept.
-template <int D, class K>
+// Switch: the viscosity of each pair scaled by the mean of the two Balsara factors
+// (physics/balsara.hpp, computed by its pass before this one).
+template <int D, class K, bool Switch = false>
 void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
   const double* x = ps.x.data()->data();
@@ -45,6 +47,7 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
   const double* h = ps.h.data();
   const double* p = ps.p.data();
   const double* cs = ps.cs.data();
+  const double* fb = Switch ? ps.balsara.data() : nullptr;
   const std::uint64_t* off = nl.offset.data();
   const std::uint32_t* idx = nl.index.data();
   double L[3] = {0.0, 0.0, 0.0}, iL[3] = {0.0, 0.0, 0.0};
@@ -62,6 +65,7 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
     }
     const double hi = h[i], ci = cs[i], rhoi = rho[i];
     const double Pi = p[i] / (rhoi * rhoi);
+    const double fi = Switch ? fb[i] : 1.0;
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, du = 0.0, drho = 0.0, vsig = ci;
 #pragma omp simd reduction(+ : a0, a1, a2, du, drho) reduction(max : vsig)
     for (std::uint64_t k = off[i]; k < off[i + 1]; ++k) {
@@ -89,7 +93,8 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
       const double s = r > 0.0 ? dw / r : 0.0;  // grad W = s dx
       const double h_ij = 0.5 * (hi + hj);
       const double mu = viscosity_mu(vdotx, r2, h_ij);
-      const double pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), alpha, beta);
+      double pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), alpha, beta);
+      if constexpr (Switch) pi_ij *= 0.5 * (fi + fb[j]);
       const double mj = m[j];
       const double Pj = p[j] / (rho[j] * rho[j]);
       const double f = mj * (Pi + Pj + pi_ij) * s;

@@ -31,6 +31,9 @@ enum class GravityMethod { none, barnes_hut, direct };
 // velocity gradient only (strain_rate, the default, robust in impacts); or every gradient of
 // the solid's equations (full: momentum, continuity, energy; for elastic, small-strain scenes).
 enum class GradientCorrection { none, strain_rate, full };
+// Artificial viscosity limiter (physics/balsara.hpp): none, or Balsara's (1995) factor that
+// keeps the viscosity in compression and takes it out of shear (hydro scheme only).
+enum class ViscositySwitch { none, balsara };
 
 // A material's Weibull flaw distribution, n(eps) = k eps^m per unit volume (Benz & Asphaug 1994).
 struct WeibullConfig {

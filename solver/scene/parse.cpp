@@ -54,6 +54,8 @@ constexpr std::array<EnumName<GradientCorrection>, 5> kGradientCorrection{
      {"full", GradientCorrection::full},
      {"true", GradientCorrection::strain_rate},
      {"false", GradientCorrection::none}}};
+constexpr std::array<EnumName<ViscositySwitch>, 2> kViscositySwitch{
+    {{"none", ViscositySwitch::none}, {"balsara", ViscositySwitch::balsara}}};
 constexpr std::array<EnumName<GravityMethod>, 3> kGravity{{{"none", GravityMethod::none},
                                                            {"barnes_hut", GravityMethod::barnes_hut},
                                                            {"direct", GravityMethod::direct}}};
@@ -112,6 +114,7 @@ void read_sph(YamlReader r, SphConfig& s) {
   YamlReader v = r.section("viscosity");
   v.get("alpha", s.alpha, non_negative);
   v.get("beta", s.beta, non_negative);
+  v.get("switch", s.viscosity_switch, kViscositySwitch);
   v.done();
   r.get("xsph", s.xsph, in_closed(0.0, 1.0));
   r.get("gradient_correction", s.gradient_correction, kGradientCorrection);
@@ -642,6 +645,9 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::string& li
     r.fail("scene", "expected a name of letters, digits, '_', '.' and '-', got '" + sc.name + "'");
   read_physics(r.section("physics"), sc.physics);
   read_sph(r.section("sph"), sc.sph);
+  if (sc.sph.viscosity_switch == ViscositySwitch::balsara && sc.physics.strength)
+    r.section("sph").section("viscosity").fail(
+        "switch", "balsara is implemented for the hydro scheme only: expected physics.strength off, got on");
   read_gravity(r.section("gravity"), sc.gravity);
   read_time(r.section("time", true), sc.time);
   read_output(r.section("output"), sc.output);

@@ -46,6 +46,7 @@ struct SphConfig {
   bool density_set = false;     // sph.density given in the file
   double alpha = 1.0;           // Monaghan viscosity
   double beta = 2.0;
+  ViscositySwitch viscosity_switch = ViscositySwitch::none;
   double xsph = 0.0;
   double artificial_stress_eps = 0.3;  // Monaghan 2000
   double artificial_stress_n = 4.0;
