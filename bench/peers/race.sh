@@ -5,7 +5,7 @@
 # Row 1 needs SWIFT's particle file: bench/peers/make_ic.sh first. Runs go to /tmp/isph-race.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
-bin=${1:-$here/../../build/bin}
+bin=$(cd "${1:-$here/../../build/bin}" && pwd)
 [ $# -gt 0 ] && shift
 threads=${*:-1 2}
 out=/tmp/isph-race

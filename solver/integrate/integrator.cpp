@@ -9,6 +9,17 @@
 
 namespace isph {
 
+namespace {
+
+// Element-wise copy over the threads (the integrator's copies of the integrated fields).
+void copy_parallel(const double* from, std::size_t len, double* to) {
+  const std::int64_t n = static_cast<std::int64_t>(len);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t q = 0; q < n; ++q) to[q] = from[q];
+}
+
+}  // namespace
+
 template <int D>
 std::vector<typename TimeIntegrator<D>::Slot> TimeIntegrator<D>::slots(State<D>& s) const {
   auto& ps = s.ps;
@@ -67,6 +78,20 @@ double TimeIntegrator<D>::error_estimate(State<D>& s, double dt) const {
 template <int D>
 void TimeIntegrator<D>::check_finite(State<D>& s) const {
   auto& ps = s.ps;
+  // A scan over the threads first; only when it finds something do the serial loops below
+  // look for the first offender in index order (the same message for any thread count).
+  bool bad = false;
+  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+#pragma omp parallel for schedule(static) reduction(|| : bad)
+  for (std::int64_t i = 0; i < n; ++i)
+    bad = bad || !(ps.h[i] > 0.0) || !std::isfinite(ps.h[i]) || !(ps.rho[i] > 0.0) || !std::isfinite(ps.rho[i]);
+  for (const auto& sl : slots(s)) {
+    const double* y = sl.y;
+    const std::int64_t len = static_cast<std::int64_t>(sl.len);
+#pragma omp parallel for schedule(static) reduction(|| : bad)
+    for (std::int64_t q = 0; q < len; ++q) bad = bad || !std::isfinite(y[q]);
+  }
+  if (!bad) return;
   for (std::size_t i = 0; i < ps.n; ++i)
     if (!(ps.h[i] > 0.0) || !std::isfinite(ps.h[i]) || !std::isfinite(ps.rho[i])) {
       std::ostringstream msg;
@@ -126,8 +151,10 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   f0_.resize(sl.size());
   ypred_.resize(sl.size());
   for (std::size_t k = 0; k < sl.size(); ++k) {
-    y0_[k].assign(sl[k].y, sl[k].y + sl[k].len);
-    f0_[k].assign(sl[k].dy, sl[k].dy + sl[k].len);
+    y0_[k].resize(sl[k].len);
+    f0_[k].resize(sl[k].len);
+    copy_parallel(sl[k].y, sl[k].len, y0_[k].data());
+    copy_parallel(sl[k].dy, sl[k].len, f0_[k].data());
   }
   const double t0 = s.t;
   double dt = rep.choice.dt;
@@ -154,10 +181,20 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
       throw RunError(msg.str());
     }
     // Predictor (leapfrog: the positions drift with v0 + dt/2 a0; slot 1 is v).
-    for (std::size_t k = 0; k < sl.size(); ++k)
-      for (std::size_t q = 0; q < sl[k].len; ++q) sl[k].y[q] = y0_[k][q] + dt * f0_[k][q];
-    if (leapfrog)
-      for (std::size_t q = 0; q < sl[0].len; ++q) sl[0].y[q] += 0.5 * dt * dt * f0_[1][q];
+    for (std::size_t k = 0; k < sl.size(); ++k) {
+      double* y = sl[k].y;
+      const double *a = y0_[k].data(), *f = f0_[k].data();
+      const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + dt * f[q];
+    }
+    if (leapfrog) {
+      double* y = sl[0].y;
+      const double* f = f0_[1].data();
+      const std::int64_t len = static_cast<std::int64_t>(sl[0].len);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t q = 0; q < len; ++q) y[q] += 0.5 * dt * dt * f[q];
+    }
     s.t = lands ? t_limit : t0 + dt;
     model_.wrap_positions(s);
     if (adaptive)
@@ -165,9 +202,13 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
     model_.derivatives(s);
     sl = slots(s);
     // Corrector (leapfrog: the closing kick; the positions stay as drifted).
-    for (std::size_t k = leapfrog ? 1 : 0; k < sl.size(); ++k)
-      for (std::size_t q = 0; q < sl[k].len; ++q)
-        sl[k].y[q] = y0_[k][q] + 0.5 * dt * (f0_[k][q] + sl[k].dy[q]);
+    for (std::size_t k = leapfrog ? 1 : 0; k < sl.size(); ++k) {
+      double* y = sl[k].y;
+      const double *a = y0_[k].data(), *f = f0_[k].data(), *g = sl[k].dy;
+      const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + 0.5 * dt * (f[q] + g[q]);
+    }
     if (!adaptive) break;
     rep.error = error_estimate(s, dt);
     const double grow = rep.error > 0.0 ? 0.9 * std::sqrt(tc.tolerance / rep.error) : 2.0;

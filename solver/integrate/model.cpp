@@ -115,12 +115,15 @@ StepChoice Model<D>::time_step(const State<D>& s) const {
 template <int D>
 void Model<D>::wrap_positions(State<D>& s) const {
   if (!per_.any()) return;
-  for (auto& x : s.ps.x)
+  const std::int64_t n = static_cast<std::int64_t>(s.ps.n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
     for (int k = 0; k < D; ++k)
       if (per_.length[k] > 0.0) {
-        const double rel = x[k] - domain_min_[k];
-        x[k] = domain_min_[k] + (rel - per_.length[k] * std::floor(rel * per_.inv_length[k]));
-        if (x[k] >= domain_min_[k] + per_.length[k]) x[k] -= per_.length[k];
+        double& xk = s.ps.x[i][k];
+        const double rel = xk - domain_min_[k];
+        xk = domain_min_[k] + (rel - per_.length[k] * std::floor(rel * per_.inv_length[k]));
+        if (xk >= domain_min_[k] + per_.length[k]) xk -= per_.length[k];
       }
 }
 

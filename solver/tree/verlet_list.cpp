@@ -117,7 +117,7 @@ void NeighbourFinder<D>::update(Octree<D>& tree, const std::vector<Vec<D>>& x, c
       verlet_->filter(x, h, out);
       return;
     }
-    short_lives_ = 0;
+    short_lives_ = 1;  // after the spell one short life is enough to start the next
     plain_left_ = plain_spell_;
     plain_spell_ = std::min(2 * plain_spell_, 32 * kPlainEvaluations);
     verlet_->invalidate();

@@ -58,7 +58,8 @@ class VerletList {
 // a fast flow (a shock tube: particles cross the skin in one or two steps) they would be
 // rebuilt at nearly every evaluation, so after two lists in a row that served fewer than
 // kMinLife evaluations the next kPlainEvaluations evaluations search afresh, then lists are
-// tried again (each further failure in a row doubles the spell, a list that lives resets it). Either way the lists are exact: only the cost changes, never a result.
+// tried again: one list, and if that one dies young too, a spell twice as long (a list that
+// lives resets both). Either way the lists are exact: only the cost changes, never a result.
 template <int D>
 class NeighbourFinder {
  public:
