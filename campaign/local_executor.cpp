@@ -1,4 +1,5 @@
 #include "campaign/local_executor.hpp"
+#include "campaign/stop_signals.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -28,28 +29,6 @@ void on_stop(int sig) {
   if (!g_stop) g_stop = sig;
   g_stop_count = g_stop_count + 1;
 }
-
-struct SignalGuard {
-  struct sigaction old_int {}, old_term {}, old_pipe {};
-  SignalGuard() {
-    g_stop = 0;
-    g_stop_count = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;  // no SA_RESTART: the sleep of the loop wakes up
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    struct sigaction ign {};
-    ign.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &ign, &old_pipe);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    sigaction(SIGPIPE, &old_pipe, nullptr);
-  }
-};
 
 enum class Action { run, resume };
 
@@ -424,7 +403,9 @@ int stop_signal() { return g_stop; }
 
 ExecResult run_local(const Store& store, const std::vector<Job>& jobs, const ExecOptions& opt,
                      const std::string& campaign_name) {
-  SignalGuard guard;
+  g_stop = 0;
+  g_stop_count = 0;
+  StopSignalGuard guard(on_stop);
   for (const Job& j : jobs) prepare_job_dir(store, j);
   return Executor(store, jobs, opt, campaign_name).run();
 }

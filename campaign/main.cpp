@@ -237,13 +237,7 @@ int main(int argc, char** argv) {
         so.poll_s = poll;
         so.progress = progress == "auto" ? -1 : progress == "plain" ? 1 : 0;
         check_slurm_available();  // before anything is written
-        std::optional<CampaignLock> lock;
-        try {
-          lock.emplace(CampaignLock::acquire(store.root));
-        } catch (const Locked& e) {
-          std::fprintf(stderr, "campaign: %s\n", e.what());
-          return kExitLocked;
-        }
+        const CampaignLock lock = CampaignLock::acquire(store.root);  // Locked: exit 75 below
         write_campaign_yaml(store, g, l.ex);
         std::fprintf(stderr, "campaign %s: %d jobs (%zu combinations, %zu excluded) in %s, on Slurm\n", g.name.c_str(),
                      n_jobs, l.ex.combinations, l.ex.excluded, store.root.string().c_str());
@@ -287,13 +281,7 @@ int main(int argc, char** argv) {
         return kExitOk;
       }
 
-      std::optional<CampaignLock> lock;
-      try {
-        lock.emplace(CampaignLock::acquire(store.root));
-      } catch (const Locked& e) {
-        std::fprintf(stderr, "campaign: %s\n", e.what());
-        return kExitLocked;
-      }
+      const CampaignLock lock = CampaignLock::acquire(store.root);  // Locked: exit 75 below
       write_campaign_yaml(store, g, l.ex);
       std::fprintf(stderr, "campaign %s: %d jobs (%zu combinations, %zu excluded) in %s\n", g.name.c_str(), n_jobs,
                    l.ex.combinations, l.ex.excluded, store.root.string().c_str());

@@ -1,4 +1,5 @@
 #include "campaign/slurm.hpp"
+#include "campaign/stop_signals.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -26,26 +27,6 @@ volatile sig_atomic_t g_stop = 0;
 void on_stop(int sig) {
   if (!g_stop) g_stop = sig;
 }
-
-struct SignalGuard {
-  struct sigaction old_int {}, old_term {}, old_pipe {};
-  SignalGuard() {
-    g_stop = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    struct sigaction ign {};
-    ign.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &ign, &old_pipe);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    sigaction(SIGPIPE, &old_pipe, nullptr);
-  }
-};
 
 std::string sh_quote(const std::string& s) {
   std::string out = "'";
@@ -492,7 +473,8 @@ class Driver {
 }  // namespace
 
 SlurmResult run_slurm(const Grid& g, const std::vector<Job>& jobs, const Store& store, const SlurmOptions& opt) {
-  SignalGuard guard;
+  g_stop = 0;
+  StopSignalGuard guard(on_stop);
   for (const Job& j : jobs) prepare_job_dir(store, j);
   return Driver(g, jobs, store, opt).run();
 }

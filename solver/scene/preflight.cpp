@@ -88,7 +88,10 @@ MemoryEstimate estimate_memory(const Scene& scene, const FieldGroups& groups) {
   // The octree, about one node (bounds, moments) per 4 particles.
   per += 40.0;
   est.bytes_per_particle = per;
-  est.bytes = per * n;
+  // The process itself: the binary, its libraries, HDF5 and the OpenMP runtime (18 MB of
+  // resident memory for a run of 100 particles).
+  constexpr double kProcessBytes = 18e6;
+  est.bytes = per * n + kProcessBytes;
   if (const char* env = std::getenv("ISPH_MEMORY_LIMIT_BYTES"); env && *env) {
     est.limit = std::strtod(env, nullptr);
     est.limit_source = "ISPH_MEMORY_LIMIT_BYTES";
