@@ -34,6 +34,7 @@ std::vector<typename TimeIntegrator<D>::Slot> TimeIntegrator<D>::slots(State<D>&
   if (ps.groups.strength) out.push_back({"S", ps.S.data()->data(), ps.dS.data()->data(), n * D * D});
   // Damage integrates D^(1/3), whose rate is constant at fixed active flaws (physics/damage.hpp).
   if (ps.groups.damage) out.push_back({"damage_cbrt", ps.damage_cbrt.data(), ps.ddamage.data(), n});
+  if (ps.groups.alpha_visc) out.push_back({"alpha_visc", ps.alpha_visc.data(), ps.dalpha_visc.data(), n});
   return out;
 }
 

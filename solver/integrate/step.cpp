@@ -12,6 +12,7 @@
 #include "physics/force_pass.hpp"
 #include "physics/gradient_correction.hpp"
 #include "physics/gravity.hpp"
+#include "physics/morris_monaghan.hpp"
 #include "physics/strength.hpp"
 #include "physics/xsph.hpp"
 
@@ -73,6 +74,13 @@ void Model<D>::build_passes() {
           return std::function<void(State<D>&)>(
               [this](State<D>& s) { physics::balsara_pass<D, K>(s.ps, nl_, per_); });
         }));
+  if (groups_.alpha_visc)  // d alpha / dt from div v (needs rho, and cs from the eos)
+    add("morris_monaghan", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
+          using K = decltype(k);
+          const physics::MorrisMonaghanParams p{sc.sph.alpha_min, sc.sph.alpha, sc.sph.alpha_decay};
+          return std::function<void(State<D>&)>(
+              [this, p](State<D>& s) { physics::morris_monaghan_pass<D, K>(s.ps, nl_, per_, p); });
+        }));
   add("force", dispatch_kernel(sc.sph.kernel, [this, &sc](auto k) {
         using K = decltype(k);
         using GC = GradientCorrection;
@@ -89,8 +97,11 @@ void Model<D>::build_passes() {
         using None = std::integral_constant<GC, GC::none>;
         using Rate = std::integral_constant<GC, GC::strain_rate>;
         using Full = std::integral_constant<GC, GC::full>;
+        using VS = ViscositySwitch;
         if (!sc.physics.strength && groups_.balsara)
-          f = [this](State<D>& s) { physics::hydro_force_pass<D, K, true>(s.ps, nl_, force_params_); };
+          f = [this](State<D>& s) { physics::hydro_force_pass<D, K, VS::balsara>(s.ps, nl_, force_params_); };
+        else if (!sc.physics.strength && groups_.alpha_visc)
+          f = [this](State<D>& s) { physics::hydro_force_pass<D, K, VS::morris_monaghan>(s.ps, nl_, force_params_); };
         else if (!sc.physics.strength)
           f = [this](State<D>& s) { physics::force_pass<D, K, false, false>(s.ps, nl_, force_params_); };
         else if (c == GC::none) art ? solid(On{}, None{}) : solid(Off{}, None{});

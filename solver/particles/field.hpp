@@ -24,6 +24,7 @@ struct FieldGroups {
   bool xsph = false;        // smoothed velocity for XSPH
   bool fixed = false;       // per-particle fixed flag (clamps and walls)
   bool balsara = false;     // Balsara viscosity switch factor
+  bool alpha_visc = false;  // Morris & Monaghan viscosity alpha per particle and its rate
   // Checkpoints hold every field, the derived ones too (the leapfrog starts a step from the
   // rates of the evaluation before; a resumed run continues bitwise without a new one).
   bool rates_in_checkpoints = false;

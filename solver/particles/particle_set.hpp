@@ -44,6 +44,7 @@ struct ParticleSet {
   std::vector<Vec<D>> a_grav;                      // groups.gravity
   std::vector<double> phi;                         // groups.gravity
   std::vector<double> balsara;                     // groups.balsara: f = |div v| / (|div v| + |curl v| + eps)
+  std::vector<double> alpha_visc, dalpha_visc;     // groups.alpha_visc: Morris & Monaghan alpha, its rate
 
   // The registry. f(desc, vector&) for each allocated field, in a fixed order.
   template <class F>
@@ -94,6 +95,11 @@ struct ParticleSet {
     if (groups.balsara)
       f(FieldDesc{"balsara", none, "Balsara viscosity factor |div v| / (|div v| + |curl v| + 1e-4 c/h)", false, true},
         balsara);
+    if (groups.alpha_visc) {
+      f(FieldDesc{"alpha_visc", none, "artificial viscosity alpha of the particle (Morris & Monaghan 1997)", true, true},
+        alpha_visc);
+      f(FieldDesc{"dalpha_visc", rate, "rate of alpha_visc", false, false}, dalpha_visc);
+    }
     if (groups.gravity) {
       f(FieldDesc{"a_grav", acceleration, "gravitational acceleration", false, true}, a_grav);
       f(FieldDesc{"phi", "J/kg", "gravitational potential", false, false}, phi);

@@ -35,9 +35,10 @@ namespace isph::physics {
 // -march=native (AVX-512). The solid loop written the same way vectorised (eight lanes) but
 // ran no faster than this Eigen one (6.3 s against 6.0 s on 115,712 particles, 13 steps):
 // its 20 gathered loads a pair, not the arithmetic, bound it; it was not kept.
-// Switch: the viscosity of each pair scaled by the mean of the two Balsara factors
-// (physics/balsara.hpp, computed by its pass before this one).
-template <int D, class K, bool Switch = false>
+// Sw: balsara scales each pair's viscosity by the mean of the two Balsara factors
+// (physics/balsara.hpp); morris_monaghan takes alpha_ij as the mean of the particles' own
+// alphas and beta_ij = alpha_ij beta / alpha (physics/morris_monaghan.hpp).
+template <int D, class K, ViscositySwitch Sw = ViscositySwitch::none>
 void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
   const double* x = ps.x.data()->data();
@@ -47,7 +48,9 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
   const double* h = ps.h.data();
   const double* p = ps.p.data();
   const double* cs = ps.cs.data();
-  const double* fb = Switch ? ps.balsara.data() : nullptr;
+  const double* fb = Sw == ViscositySwitch::balsara           ? ps.balsara.data()
+                     : Sw == ViscositySwitch::morris_monaghan ? ps.alpha_visc.data()
+                                                              : nullptr;
   const std::uint64_t* off = nl.offset.data();
   const std::uint32_t* idx = nl.index.data();
   double L[3] = {0.0, 0.0, 0.0}, iL[3] = {0.0, 0.0, 0.0};
@@ -56,6 +59,7 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
     iL[a] = fp.per.inv_length[a];
   }
   const double alpha = fp.alpha, beta = fp.beta;
+  const double beta_per_alpha = alpha > 0.0 ? beta / alpha : 0.0;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::int64_t i = 0; i < n; ++i) {
     double xi[3], vi[3];
@@ -65,7 +69,7 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
     }
     const double hi = h[i], ci = cs[i], rhoi = rho[i];
     const double Pi = p[i] / (rhoi * rhoi);
-    const double fi = Switch ? fb[i] : 1.0;
+    const double fi = Sw != ViscositySwitch::none ? fb[i] : 1.0;
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, du = 0.0, drho = 0.0, vsig = ci;
 #pragma omp simd reduction(+ : a0, a1, a2, du, drho) reduction(max : vsig)
     for (std::uint64_t k = off[i]; k < off[i + 1]; ++k) {
@@ -93,8 +97,14 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
       const double s = r > 0.0 ? dw / r : 0.0;  // grad W = s dx
       const double h_ij = 0.5 * (hi + hj);
       const double mu = viscosity_mu(vdotx, r2, h_ij);
-      double pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), alpha, beta);
-      if constexpr (Switch) pi_ij *= 0.5 * (fi + fb[j]);
+      double pi_ij;
+      if constexpr (Sw == ViscositySwitch::morris_monaghan) {
+        const double a_ij = 0.5 * (fi + fb[j]);
+        pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), a_ij, a_ij * beta_per_alpha);
+      } else {
+        pi_ij = viscosity_pi(mu, 0.5 * (ci + cs[j]), 0.5 * (rhoi + rho[j]), alpha, beta);
+        if constexpr (Sw == ViscositySwitch::balsara) pi_ij *= 0.5 * (fi + fb[j]);
+      }
       const double mj = m[j];
       const double Pj = p[j] / (rho[j] * rho[j]);
       const double f = mj * (Pi + Pj + pi_ij) * s;

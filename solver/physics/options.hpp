@@ -31,9 +31,11 @@ enum class GravityMethod { none, barnes_hut, direct };
 // velocity gradient only (strain_rate, the default, robust in impacts); or every gradient of
 // the solid's equations (full: momentum, continuity, energy; for elastic, small-strain scenes).
 enum class GradientCorrection { none, strain_rate, full };
-// Artificial viscosity limiter (physics/balsara.hpp): none, or Balsara's (1995) factor that
-// keeps the viscosity in compression and takes it out of shear (hydro scheme only).
-enum class ViscositySwitch { none, balsara };
+// Artificial viscosity limiter (hydro scheme only): none; Balsara's (1995) factor that keeps
+// the viscosity in compression and takes it out of shear (physics/balsara.hpp); or Morris &
+// Monaghan's (1997) alpha per particle, raised in compression and decaying elsewhere
+// (physics/morris_monaghan.hpp).
+enum class ViscositySwitch { none, balsara, morris_monaghan };
 
 // A material's Weibull flaw distribution, n(eps) = k eps^m per unit volume (Benz & Asphaug 1994).
 struct WeibullConfig {

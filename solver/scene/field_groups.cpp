@@ -14,6 +14,7 @@ FieldGroups field_groups(const Scene& scene) {
   g.gradient_correction = scene.physics.strength && scene.sph.gradient_correction == GradientCorrection::full;
   g.xsph = scene.sph.xsph > 0.0;
   g.balsara = scene.sph.viscosity_switch == ViscositySwitch::balsara;
+  g.alpha_visc = scene.sph.viscosity_switch == ViscositySwitch::morris_monaghan;
   g.rates_in_checkpoints = scene.time.integrator == Integrator::leapfrog;
   g.fixed = std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const BodyConfig& b) { return b.fixed; });
   return g;

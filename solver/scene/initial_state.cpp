@@ -1,6 +1,7 @@
 #include "scene/initial_state.hpp"
 #include "scene/cantilever_mode.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -331,6 +332,9 @@ State<D> make_initial_state(const Scene& scene, const FieldGroups& groups) {
       ps.v[j] -= vc;
     }
   }
+  // Morris & Monaghan: every particle starts at the ceiling, the constant-alpha scheme's value,
+  // and decays where nothing is compressed.
+  if (groups.alpha_visc) std::fill(ps.alpha_visc.begin(), ps.alpha_visc.end(), scene.sph.alpha);
   if (groups.damage) {
     // Lattice bodies and file bodies without flaws get seeded ones; then the file's flaws
     // are appended as they are.

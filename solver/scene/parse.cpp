@@ -54,8 +54,10 @@ constexpr std::array<EnumName<GradientCorrection>, 5> kGradientCorrection{
      {"full", GradientCorrection::full},
      {"true", GradientCorrection::strain_rate},
      {"false", GradientCorrection::none}}};
-constexpr std::array<EnumName<ViscositySwitch>, 2> kViscositySwitch{
-    {{"none", ViscositySwitch::none}, {"balsara", ViscositySwitch::balsara}}};
+constexpr std::array<EnumName<ViscositySwitch>, 3> kViscositySwitch{
+    {{"none", ViscositySwitch::none},
+     {"balsara", ViscositySwitch::balsara},
+     {"morris_monaghan", ViscositySwitch::morris_monaghan}}};
 constexpr std::array<EnumName<GravityMethod>, 3> kGravity{{{"none", GravityMethod::none},
                                                            {"barnes_hut", GravityMethod::barnes_hut},
                                                            {"direct", GravityMethod::direct}}};
@@ -115,6 +117,10 @@ void read_sph(YamlReader r, SphConfig& s) {
   v.get("alpha", s.alpha, non_negative);
   v.get("beta", s.beta, non_negative);
   v.get("switch", s.viscosity_switch, kViscositySwitch);
+  v.get("alpha_min", s.alpha_min, non_negative);
+  v.get("decay", s.alpha_decay, positive);
+  if (s.viscosity_switch == ViscositySwitch::morris_monaghan && s.alpha_min > s.alpha)
+    v.fail("alpha_min", "expected alpha_min <= alpha (" + fmt(s.alpha) + ", the ceiling), got " + fmt(s.alpha_min));
   v.done();
   r.get("xsph", s.xsph, in_closed(0.0, 1.0));
   r.get("gradient_correction", s.gradient_correction, kGradientCorrection);
@@ -645,9 +651,10 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::string& li
     r.fail("scene", "expected a name of letters, digits, '_', '.' and '-', got '" + sc.name + "'");
   read_physics(r.section("physics"), sc.physics);
   read_sph(r.section("sph"), sc.sph);
-  if (sc.sph.viscosity_switch == ViscositySwitch::balsara && sc.physics.strength)
+  if (sc.sph.viscosity_switch != ViscositySwitch::none && sc.physics.strength)
     r.section("sph").section("viscosity").fail(
-        "switch", "balsara is implemented for the hydro scheme only: expected physics.strength off, got on");
+        "switch", std::string(sc.sph.viscosity_switch == ViscositySwitch::balsara ? "balsara" : "morris_monaghan") +
+                      " is implemented for the hydro scheme only: expected physics.strength off, got on");
   read_gravity(r.section("gravity"), sc.gravity);
   read_time(r.section("time", true), sc.time);
   read_output(r.section("output"), sc.output);

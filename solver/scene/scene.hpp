@@ -47,6 +47,8 @@ struct SphConfig {
   double alpha = 1.0;           // Monaghan viscosity
   double beta = 2.0;
   ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  double alpha_min = 0.1;       // morris_monaghan: the floor alpha decays to (alpha is the ceiling)
+  double alpha_decay = 0.1;     // morris_monaghan: l in the decay time h / (l c)
   double xsph = 0.0;
   double artificial_stress_eps = 0.3;  // Monaghan 2000
   double artificial_stress_n = 4.0;

@@ -33,6 +33,33 @@ struct RestartCase {
 };
 
 const RestartCase kCases[] = {
+    {"hydro_1d_sod_morris_monaghan", R"(scene: sod-mm
+dimensions: 1
+sph: {kernel: cubic_spline, density: summation, viscosity: {switch: morris_monaghan, alpha_min: 0.05}}
+time: {end: 0.2}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.4}}
+bodies:
+  - {name: left, material: gas, shape: {type: box, min: [0, 0, 0], max: [1, 0, 0]},
+     spacing: 0.01, state: {density: 1.0, pressure: 1.0}}
+  - {name: right, material: gas, shape: {type: box, min: [1, 0, 0], max: [2, 0, 0]},
+     spacing: 0.08, state: {density: 0.125, pressure: 0.1}}
+domain: {min: [0, 0, 0], max: [2, 0, 0], periodic: [true, false, false]}
+)",
+     60, 23},
+    {"hydro_2d_balsara_leapfrog", R"(scene: discs-balsara
+dimensions: 2
+sph: {kernel: wendland_c2, density: continuity, viscosity: {switch: balsara}}
+time: {end: 1.0e-3, integrator: leapfrog}
+materials:
+  - {name: soft, eos: {type: murnaghan, rho0: 1000, K: 1.0e7, n: 4.0}}
+bodies:
+  - {name: a, material: soft, shape: {type: sphere, radius: 0.05}, position: [-0.06, 0, 0], velocity: [20, 0, 0],
+     spacing: 0.01, angular_velocity: [0, 0, 300]}
+  - {name: b, material: soft, shape: {type: sphere, radius: 0.05}, position: [0.06, 0.02, 0], velocity: [-20, 0, 0],
+     spacing: 0.01}
+)",
+     40, 17},
     {"hydro_1d_sod_summation", R"(scene: sod
 dimensions: 1
 sph: {kernel: cubic_spline, density: summation}
