@@ -137,12 +137,15 @@ struct ParticleSet {
     return b + flaw_eps.capacity() * sizeof(double);
   }
 
-  // Reorder every allocated field: new[i] = old[perm[i]].
+  // Reorder every allocated field: new[i] = old[perm[i]] (over the threads: the re-sort
+  // every few steps is otherwise the step's largest serial part).
   void permute(const std::vector<std::size_t>& perm) {
+    const std::int64_t np = static_cast<std::int64_t>(perm.size());
     visit_fields([&](const FieldDesc&, auto& vec) {
       using V = std::decay_t<decltype(vec)>;
       V out(vec.size());
-      for (std::size_t i = 0; i < perm.size(); ++i) out[i] = vec[perm[i]];
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < np; ++i) out[i] = vec[perm[i]];
       vec.swap(out);
     });
   }

@@ -354,7 +354,10 @@ class Runner {
     double last_status = now_s();
     const long max_steps = scene_.time.max_steps;
     while (s_.t < end && !(max_steps > 0 && s_.step >= max_steps)) {
+      const double t0 = now_s(), p0 = passes_seconds();
       const StepReport rep = integ_.step(s_, next_snapshot_);
+      steps_s_ += now_s() - t0;
+      steps_passes_s_ += passes_seconds() - p0;
       if (probe_) probe_->observe(s_.ps, s_.t);
       dt_min_ = std::min(dt_min_, rep.choice.dt);
       rejected_ += rep.rejected;
@@ -571,6 +574,10 @@ class Runner {
     j["neighbour_searches"] = model_.neighbour_searches();
     j["neighbour_reuses"] = model_.neighbour_reuses();
     j["neighbour_search_s"] = model_.neighbour_search_seconds();
+    // The steps of this process: their wall time, and the part outside the passes (time step,
+    // integrator, checks, re-sorts): what a thread count cannot share out if it grows.
+    j["steps_s"] = steps_s_;
+    j["steps_outside_passes_s"] = steps_s_ - steps_passes_s_;
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;
     write_text_atomic(opt_.out_dir / "result.json", j.dump(2) + "\n");
@@ -609,6 +616,12 @@ class Runner {
     return s_.ps.n ? sum / s_.ps.n : 0.0;
   }
 
+  double passes_seconds() const {
+    double t = 0.0;
+    for (const auto& p : model_.passes()) t += p.seconds;
+    return t;
+  }
+
   double mean_neighbours() const {
     double sum = 0.0;
     for (auto c : s_.ps.n_neighbours) sum += c;
@@ -629,6 +642,7 @@ class Runner {
   double next_snapshot_ = 0.0;
   double dt_min_ = INFINITY;
   long rejected_ = 0;
+  double steps_s_ = 0.0, steps_passes_s_ = 0.0;  // wall time in the steps, and of it in the passes
   int snapshot_index_ = 0;  // number of the next snapshot
   int stop_signal_ = 0;
   std::string last_snapshot_;
