@@ -76,6 +76,25 @@ Store store_for(const Grid& g, const std::string& results) {
   return Store{results.empty() ? default_results(g) : fs::path(results)};
 }
 
+// The report at the end of a run, for either backend: the jobs are done whatever happens to
+// it, so a failure to write it is a warning.
+void report_after_run(const Grid& g, const Expansion& ex, const Store& store, bool figures) {
+  ReportOptions ro;
+  ro.figures = figures;
+  try {
+    write_report(g, ex, store, ro);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "campaign: warning: the report failed: %s\n", e.what());
+  }
+}
+
+// The failed jobs of a run, each with its log.
+void list_failures(const Store& store, const std::vector<std::pair<std::string, std::string>>& failures) {
+  for (const auto& [id, err] : failures)
+    std::fprintf(stderr, "  failed %s (%s): %s\n", id.c_str(), (store.job_dir(id) / "log.txt").string().c_str(),
+                 err.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,20 +282,10 @@ int main(int argc, char** argv) {
                        r.done, n_jobs, grid_file.c_str(), grid_file.c_str());
           return kExitOk;
         }
-        if (!no_report) {
-          ReportOptions ro;
-          ro.figures = !no_figures;
-          try {
-            write_report(g, l.ex, store, ro);
-          } catch (const std::exception& e) {
-            std::fprintf(stderr, "campaign: warning: the report failed: %s\n", e.what());
-          }
-        }
+        if (!no_report) report_after_run(g, l.ex, store, !no_figures);
         std::fprintf(stderr, "campaign %s: %d of %d jobs done, %d failed%s\n", g.name.c_str(), r.done, n_jobs, r.failed,
                      r.cancelled ? ", cancelled" : "");
-        for (const auto& [id, err] : r.failures)
-          std::fprintf(stderr, "  failed %s (%s): %s\n", id.c_str(), (store.job_dir(id) / "log.txt").string().c_str(),
-                       err.c_str());
+        list_failures(store, r.failures);
         if (r.failed > 0 || r.not_finished > 0) return kExitRunFailed;
         return kExitOk;
       }
@@ -300,19 +309,9 @@ int main(int argc, char** argv) {
                      strsignal(r.signal), r.done, r.failed, r.not_finished, grid_file.c_str());
         return 128 + r.signal;
       }
-      if (!no_report) {
-        ReportOptions ro;
-        ro.figures = !no_figures;
-        try {
-          write_report(g, l.ex, store, ro);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "campaign: warning: the report failed: %s\n", e.what());
-        }
-      }
+      if (!no_report) report_after_run(g, l.ex, store, !no_figures);
       std::fprintf(stderr, "campaign %s: %d of %d jobs done, %d failed\n", g.name.c_str(), r.done, n_jobs, r.failed);
-      for (const auto& [id, err] : r.failures)
-        std::fprintf(stderr, "  failed %s (%s): %s\n", id.c_str(), (store.job_dir(id) / "log.txt").string().c_str(),
-                     err.c_str());
+      list_failures(store, r.failures);
       if (r.failed > 0) return kExitRunFailed;
       return r.not_finished > 0 ? kExitRunFailed : kExitOk;
     }

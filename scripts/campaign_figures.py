@@ -59,6 +59,19 @@ def read_rows(path):
         return list(csv.DictReader(f))
 
 
+def load_pyplot():
+    """matplotlib.pyplot on the Agg backend, or None (having said so) when it is missing."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        print(f"matplotlib is missing for {sys.executable} ({e})")
+        return None
+    return plt
+
+
 def error_vs_runtime(plt, rows):
     """error_l1 against wall time per series of verification.csv (log-log)."""
     fig, ax = plt.subplots(figsize=(6.5, 5.2))
@@ -410,17 +423,11 @@ def main():
     ap.add_argument("--no-collision", action="store_true",
                     help="the grid has no collision: no largest_fraction.png, no outcome_map.png")
     a = ap.parse_args()
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        print(f"matplotlib is missing for {sys.executable} ({e})")
+    plt = load_pyplot()
+    if plt is None:
         return 3
 
-    with open(a.summary, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(a.summary)
     axes = [x for x in a.axes if rows and x in rows[0]]
     os.makedirs(a.outdir, exist_ok=True)
     written = []

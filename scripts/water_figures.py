@@ -26,7 +26,8 @@ import math
 import os
 import sys
 
-from campaign_figures import number  # the same reading of a CSV cell (scripts/ is on sys.path)
+# The same reading of a CSV cell and file, and the same matplotlib check (scripts/ is on sys.path).
+from campaign_figures import load_pyplot, number, read_rows
 
 SPEED, ANGLE = "velocity_vesc", "angle_deg"
 SPEED_AXIS, ANGLE_AXIS = "impact.velocity_vesc", "impact.angle_deg"
@@ -79,16 +80,10 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--axes", nargs="*", default=[])
     a = ap.parse_args()
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        print(f"matplotlib is missing for {sys.executable} ({e})")
+    plt = load_pyplot()
+    if plt is None:
         return 3
-    with open(a.summary, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(a.summary)
     done = [r for r in rows if r.get("state") == "done" and number(r.get(SPEED)) is not None]
     os.makedirs(a.outdir, exist_ok=True)
     written = []

@@ -127,21 +127,6 @@ inline std::vector<std::string> lines(const std::string& s) {
   return out;
 }
 
-inline std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 // Rows of a CSV file with a header, as name -> value (double quotes around a cell allowed).
 inline std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
   std::vector<std::map<std::string, std::string>> rows;

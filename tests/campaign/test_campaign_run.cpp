@@ -97,7 +97,7 @@ TEST(CampaignRun, RunsStatusExpandReportAndReusesResults) {
   // norms, then the axes.
   const auto rows = lines(slurp(c.results / "summary.csv"));
   ASSERT_EQ(rows.size(), 5u);
-  const auto header = split(rows[0], ',');
+  const auto header = isph::campaign::split_csv_line(rows[0]);
   const auto& contract = isph::campaign::summary_columns();
   ASSERT_GE(header.size(), contract.size() + 3);
   for (std::size_t i = 0; i < contract.size(); ++i) EXPECT_EQ(header[i], contract[i]);
@@ -106,7 +106,7 @@ TEST(CampaignRun, RunsStatusExpandReportAndReusesResults) {
   EXPECT_EQ(header.back(), "sph.smoothing.eta");
   std::set<std::string> seen;
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    const auto f = split(rows[i], ',');
+    const auto f = isph::campaign::split_csv_line(rows[i]);
     ASSERT_EQ(f.size(), header.size()) << rows[i];
     seen.insert(f[0]);
     EXPECT_EQ(f[1], "done");
