@@ -2,9 +2,11 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "core/error.hpp"
 #include "integrate/model.hpp"
@@ -157,6 +159,23 @@ int check_dim(const Scene& sc) {
   const int evals = sc.time.integrator == Integrator::leapfrog ? 1 : 2;  // rk2_adaptive: 2 per accepted step
   std::printf("wall time estimate: %.3g s (%d evaluation%s per step at %.3g s each, %d threads)\n",
               steps * evals * eval_s, evals, evals == 1 ? "" : "s", eval_s, omp_get_max_threads());
+  if (sc.time.stepping == Stepping::individual) {
+    // The first block's bins: each particle steps at the smallest step times 2^k, k <= bins.
+    std::vector<double> own(s.ps.n);
+    const StepChoice least = model.particle_steps(s, Rows::all(s.ps.n), own);
+    double share = 0.0;
+    int deepest = 0;
+    for (const double d : own) {
+      int k = 0;
+      while (k < sc.time.bins && std::ldexp(least.dt, k + 1) <= d) ++k;
+      share += std::ldexp(1.0, -k);
+      deepest = std::max(deepest, k);
+    }
+    share /= std::max<std::size_t>(s.ps.n, 1);
+    std::printf("individual steps: %d bin%s at the start; particle updates %.3g of a global step's, so about %.3g s "
+                "(the pair passes' share; the per-particle passes run for every particle at every sub-step)\n",
+                deepest + 1, deepest == 0 ? "" : "s", share, steps * eval_s * share);
+  }
   if (sc.settle)
     std::printf("settle: %.3g s of damped relaxation per body before t = 0 (damping time %.3g s), about %.3g more "
                 "steps\n",

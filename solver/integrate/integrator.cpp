@@ -133,8 +133,22 @@ void TimeIntegrator<D>::sort_particles(State<D>& s) {
 }
 
 template <int D>
+void TimeIntegrator<D>::step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const {
+  std::ostringstream msg;
+  msg << "time step " << dt << " s fell below the floor " << dt_min << " s at step " << s.step << ", t = " << s.t
+      << " s; limited by " << to_string(c.limit);
+  if (c.particle >= 0) {
+    const auto i = static_cast<std::size_t>(c.particle);
+    msg << " at particle id " << s.ps.id[i] << " (body " << s.ps.body[i] << ", h = " << s.ps.h[i]
+        << " m, v_sig = " << s.ps.vsig[i] << " m/s, |a| = " << s.ps.dv[i].norm() << " m/s^2)";
+  }
+  throw RunError(msg.str());
+}
+
+template <int D>
 StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   const auto& tc = model_.scene().time;
+  if (tc.stepping == Stepping::individual) return step_individual(s, t_limit);
   const bool adaptive = tc.integrator == Integrator::rk2_adaptive;
   const bool leapfrog = tc.integrator == Integrator::leapfrog;
   StepReport rep;
@@ -170,17 +184,7 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
       dt = 0.5 * remaining;
     }
     const double dt_min = tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
-    if (!(dt >= dt_min) && !lands) {
-      std::ostringstream msg;
-      msg << "time step " << dt << " s fell below the floor " << dt_min << " s at step " << s.step << ", t = " << t0
-          << " s; limited by " << to_string(rep.choice.limit);
-      if (rep.choice.particle >= 0) {
-        const auto i = static_cast<std::size_t>(rep.choice.particle);
-        msg << " at particle id " << s.ps.id[i] << " (body " << s.ps.body[i] << ", h = " << s.ps.h[i]
-            << " m, v_sig = " << s.ps.vsig[i] << " m/s, |a| = " << s.ps.dv[i].norm() << " m/s^2)";
-      }
-      throw RunError(msg.str());
-    }
+    if (!(dt >= dt_min) && !lands) step_floor_error(s, dt, dt_min, rep.choice);
     // Predictor (leapfrog: the positions drift with v0 + dt/2 a0; slot 1 is v).
     for (std::size_t k = 0; k < sl.size(); ++k) {
       double* y = sl[k].y;

@@ -13,6 +13,7 @@
 // the rates of that evaluation start the next step, so they go into checkpoints with the
 // state (FieldGroups::rates_in_checkpoints): a resumed run continues bitwise. The EOS (p, cs)
 // is refreshed at Y1 without a neighbour pass.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ class TimeIntegrator {
   // One step of at most t_limit - s.t; lands exactly on t_limit when it would reach it.
   StepReport step(State<D>& s, double t_limit);
 
+  // With time.stepping: individual: sub-steps taken, and particle steps (updates) summed.
+  long substeps() const noexcept { return substeps_; }
+  long particle_updates() const noexcept { return particle_updates_; }
+  int finest_bin() const noexcept { return finest_bin_; }
+
   // Throws RunError naming the particle, field and step if any state value is not finite.
   void check_finite(State<D>& s) const;
   // Sort along the Morton curve (integrate/reorder.hpp); the model searches neighbours afresh.
@@ -49,9 +55,22 @@ class TimeIntegrator {
   };
   std::vector<Slot> slots(State<D>& s) const;
   double error_estimate(State<D>& s, double dt) const;
+  [[noreturn]] void step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const;
+  // time.stepping: individual (integrate/individual_steps.cpp): one block, from all particles
+  // synchronised to all synchronised again.
+  StepReport step_individual(State<D>& s, double t_limit);
+  void save_step_start(State<D>& s, Rows rows);
 
   Model<D>& model_;
   std::vector<std::vector<double>> y0_, f0_, ypred_;
+  // Individual steps: each particle's bin, the ticks where its step began and ends, its
+  // stable step, and the active rows of the current sub-step.
+  std::vector<std::int8_t> bin_, woken_;
+  std::vector<std::int64_t> t_begin_, t_end_;
+  std::vector<double> dt_;
+  std::vector<std::uint32_t> active_;
+  long substeps_ = 0, particle_updates_ = 0;
+  int finest_bin_ = 0;
 };
 
 extern template class TimeIntegrator<1>;

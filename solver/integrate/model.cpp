@@ -1,6 +1,6 @@
 #include <algorithm>
 #include <cmath>
-
+#include <limits>
 
 #include "integrate/model.hpp"
 #include "physics/plasticity.hpp"
@@ -65,7 +65,31 @@ std::vector<std::string> Model<D>::pass_names() const {
 
 template <int D>
 void Model<D>::find_neighbours(State<D>& s) {
-  finder_.update(tree_, s.ps.x, s.ps.h, scene_.physics.gravity != GravityMethod::none, nl_);
+  const bool gravity = scene_.physics.gravity != GravityMethod::none;
+  // The adaptive-softening correction sums over every particle's list (physics/gravity.hpp):
+  // with gravity the lists are filtered for all rows, whichever rows the passes compute.
+  const bool rows_only = !nl_.all_rows;
+  if (gravity && rows_only) nl_.all_rows = true;
+  finder_.update(tree_, s.ps.x, s.ps.h, gravity, nl_);
+  lists_complete_ = nl_.all_rows;
+  if (gravity && rows_only) nl_.all_rows = false;
+}
+
+template <int D>
+void Model<D>::select_rows(const std::vector<std::uint32_t>& active, std::size_t n) {
+  auto& mask = nl_.active_mask;
+  if (mask.size() != n) mask.assign(n, 0);
+  else
+    for (const std::uint32_t i : nl_.active) mask[i] = 0;
+  nl_.all_rows = false;
+  nl_.active.assign(active.begin(), active.end());
+  for (const std::uint32_t i : nl_.active) mask[i] = 1;
+}
+
+template <int D>
+void Model<D>::refresh_neighbours(State<D>& s) {
+  select_all_rows();
+  find_neighbours(s);
 }
 
 template <int D>
@@ -100,15 +124,43 @@ StepChoice Model<D>::time_step(const State<D>& s) const {
   {
     StepChoice local;
 #pragma omp for schedule(static) nowait
-    for (std::int64_t i = 0; i < n; ++i) {
-      local.take(courant_dt(tc.courant, ps.h[i], ps.vsig[i]), StepLimit::courant, i);
-      local.take(force_dt(tc.force_factor, ps.h[i], ps.dv[i].norm()), StepLimit::force, i);
-      if (groups_.damage) local.take(physics::damage_dt(tc.damage_step, ps.ddamage[i]), StepLimit::damage, i);
-    }
+    for (std::int64_t i = 0; i < n; ++i) take_step_limits(s, static_cast<std::size_t>(i), local);
 #pragma omp critical
     best.take(local.dt, local.limit, local.particle);
   }
   if (tc.dt_max > 0.0 && tc.dt_max < best.dt) best = StepChoice{tc.dt_max, StepLimit::maximum, -1};
+  return best;
+}
+
+template <int D>
+void Model<D>::take_step_limits(const State<D>& s, std::size_t i, StepChoice& c) const {
+  const auto& ps = s.ps;
+  const auto& tc = scene_.time;
+  const long li = static_cast<long>(i);
+  c.take(courant_dt(tc.courant, ps.h[i], ps.vsig[i]), StepLimit::courant, li);
+  c.take(force_dt(tc.force_factor, ps.h[i], ps.dv[i].norm()), StepLimit::force, li);
+  if (groups_.damage) c.take(physics::damage_dt(tc.damage_step, ps.ddamage[i]), StepLimit::damage, li);
+}
+
+template <int D>
+StepChoice Model<D>::particle_steps(const State<D>& s, Rows rows, std::vector<double>& dt) const {
+  const double dt_max = scene_.time.dt_max > 0.0 ? scene_.time.dt_max : std::numeric_limits<double>::infinity();
+  StepChoice best;
+#pragma omp parallel
+  {
+    StepChoice local;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t r = 0; r < rows.count; ++r) {
+      const std::size_t i = rows[r];
+      StepChoice own;
+      take_step_limits(s, i, own);
+      dt[i] = std::min(own.dt, dt_max);
+      local.take(own.dt, own.limit, own.particle);
+    }
+#pragma omp critical
+    best.take(local.dt, local.limit, local.particle);
+  }
+  if (dt_max < best.dt) best = StepChoice{dt_max, StepLimit::maximum, -1};
   return best;
 }
 
@@ -128,29 +180,35 @@ void Model<D>::wrap_positions(State<D>& s) const {
 }
 
 template <int D>
-void Model<D>::update_smoothing_lengths(State<D>& s) const {
+void Model<D>::update_smoothing_lengths(State<D>& s, Rows rows) const {
   if (!scene_.sph.adaptive_h) return;
   auto& ps = s.ps;
   const double eta = scene_.sph.eta;
   const double lo = scene_.sph.h_min > 0.0 ? scene_.sph.h_min : 0.0;
   const double hi = scene_.sph.h_max > 0.0 ? scene_.sph.h_max : std::numeric_limits<double>::infinity();
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i)
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::size_t i = rows[r];
     ps.h[i] = std::clamp(eta * std::pow(ps.m[i] / ps.rho[i], 1.0 / D), lo, hi);
+  }
 }
 
 template <int D>
 void Model<D>::after_step(State<D>& s) const {
   wrap_positions(s);
-  if (groups_.damage) physics::clamp_damage(s.ps);  // before the return, which uses the damaged yield
+  after_substep(s, Rows::all(s.ps.n));
+}
+
+template <int D>
+void Model<D>::after_substep(State<D>& s, Rows rows) const {
+  if (groups_.damage) physics::clamp_damage(s.ps, rows);  // before the return, which uses the damaged yield
   if (groups_.plasticity) {
     if (groups_.damage)
-      physics::plasticity_pass<D, true>(s.ps, yield_stress_, shear_modulus_);
+      physics::plasticity_pass<D, true>(s.ps, yield_stress_, shear_modulus_, rows);
     else
-      physics::plasticity_pass<D, false>(s.ps, yield_stress_, shear_modulus_);
+      physics::plasticity_pass<D, false>(s.ps, yield_stress_, shear_modulus_, rows);
   }
-  update_smoothing_lengths(s);
+  update_smoothing_lengths(s, rows);
 }
 
 template class Model<1>;

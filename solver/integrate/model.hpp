@@ -49,17 +49,37 @@ class Model {
   void derivatives(State<D>& s);
   // The largest stable step from the derivatives just computed, with its cause.
   StepChoice time_step(const State<D>& s) const;
+  // Each row's own largest stable step into dt[i] (individual time steps); returns the
+  // smallest with its cause. dt must hold ps.n entries.
+  StepChoice particle_steps(const State<D>& s, Rows rows, std::vector<double>& dt) const;
   // Corrections after a completed step: periodic wrap, plastic return, smoothing lengths.
   void after_step(State<D>& s) const;
+  // The same for the rows whose individual steps just ended (the wrap is the integrator's).
+  void after_substep(State<D>& s, Rows rows) const;
+  // Which particles the next evaluations update (individual time steps): the active ones, in
+  // ascending order (n particles), or all. The passes that sum over pairs compute those rows
+  // only; the per-particle passes (EOS, damage, stress) run for everyone, so that neighbours
+  // see current pressures and stresses, but change the state (activate flaws) of the rows only.
+  void select_rows(const std::vector<std::uint32_t>& active, std::size_t n);
+  void select_all_rows() { nl_.all_rows = true; }
+  // Whether the neighbour lists are complete (every row) for the particles as they are now
+  // ordered; refresh_neighbours makes them so.
+  bool lists_complete() const { return lists_complete_; }
+  void refresh_neighbours(State<D>& s);
   // Fill p and cs from the EOS, with damage the tensile pressure reduced by the current D
   // (for output after a step; the eos pass itself writes the undamaged p).
   void equation_of_state(State<D>& s) const;
-  // Smoothing lengths from the density, h = eta (m/rho)^(1/D), within the bounds.
-  void update_smoothing_lengths(State<D>& s) const;
+  // Smoothing lengths from the density, h = eta (m/rho)^(1/D), within the bounds (of the rows;
+  // all particles by default).
+  void update_smoothing_lengths(State<D>& s, Rows rows) const;
+  void update_smoothing_lengths(State<D>& s) const { update_smoothing_lengths(s, Rows::all(s.ps.n)); }
   // Wrap positions into a periodic domain.
   void wrap_positions(State<D>& s) const;
   // The particles were permuted: the next evaluation searches its neighbours afresh.
-  void invalidate_neighbours() { finder_.invalidate(); }
+  void invalidate_neighbours() {
+    finder_.invalidate();
+    lists_complete_ = false;
+  }
   // Searches made, and evaluations that reused the candidate lists (sph.neighbours.skin).
   long neighbour_searches() const { return finder_.searches(); }
   long neighbour_reuses() const { return finder_.reuses(); }
@@ -72,6 +92,7 @@ class Model {
   void build_passes();
   void find_neighbours(State<D>& s);
   void undamaged_equation_of_state(State<D>& s) const;
+  void take_step_limits(const State<D>& s, std::size_t i, StepChoice& c) const;
 
   Scene scene_;
   FieldGroups groups_;
@@ -86,6 +107,7 @@ class Model {
   physics::ForceParams<D> force_params_;
   double support_ = 2.0;
   NeighbourFinder<D> finder_;
+  bool lists_complete_ = false;
   std::vector<Pass<D>> passes_;
 };
 

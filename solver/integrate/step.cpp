@@ -37,7 +37,8 @@ void Model<D>::build_passes() {
     const DamageLength len = sc.physics.damage_length;
     auto pick = [&](auto growth, auto active) {  // one instance per (growth law, active-flaw count)
       f = [this, len](State<D>& s) {
-        physics::damage_pass<D, decltype(growth)::value, decltype(active)::value>(s.ps, damage_mat_, support_, len);
+        physics::damage_pass<D, decltype(growth)::value, decltype(active)::value>(s.ps, damage_mat_, support_, len,
+                                                                                   nl_.rows(s.ps.n));
       };
     };
     using Cube = std::integral_constant<DamageGrowth, DamageGrowth::cube_root>;

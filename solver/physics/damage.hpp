@@ -41,6 +41,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "particles/particle_set.hpp"
+#include "particles/rows.hpp"
 #include "physics/flaws.hpp"
 #include "physics/strength.hpp"
 #include "physics/options.hpp"
@@ -141,8 +142,12 @@ inline double crack_length(DamageLength length, double support, double h, double
 // from D^(1/3) within its cap, the local strain from the undamaged p and S, the active
 // flaws, the rate of D^(1/3), and the damaged pressure (p written back in place; the stress
 // pass applies 1 - D to S). support is the kernel's support in units of h.
+// Particles outside `rows` (individual time steps: not at the end of their step) get their D
+// and damaged pressure, what their neighbours read, but activate no flaw: activation is part
+// of a particle's own step, not of the drifted values between.
 template <int D, DamageGrowth G, DamageActiveFlaws A>
-void damage_pass(ParticleSet<D>& ps, const std::vector<DamageMaterial>& mats, double support, DamageLength length) {
+void damage_pass(ParticleSet<D>& ps, const std::vector<DamageMaterial>& mats, double support, DamageLength length,
+                 Rows rows) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -161,6 +166,10 @@ void damage_pass(ParticleSet<D>& ps, const std::vector<DamageMaterial>& mats, do
     // threshold (cumulative), above the weakest threshold at all (current).
     const double gate = A == DamageActiveFlaws::cumulative ? (na < nf ? eps_i[na] : 0.0) : eps_i[0];
     std::int32_t now = 0;  // flaws above threshold at this strain
+    if (!rows.contains(static_cast<std::size_t>(i))) {
+      ps.p[i] = damaged_pressure(ps.p[i], dmg);
+      continue;
+    }
     if ((A == DamageActiveFlaws::current || na < nf) &&
         tensile_strain_bound<D>(ps.p[i], ps.S[i], dmg, mat.young) >= gate) {
       const double eps = tensile_strain<D>(ps.p[i], ps.S[i], dmg, mat.young);
@@ -177,12 +186,13 @@ void damage_pass(ParticleSet<D>& ps, const std::vector<DamageMaterial>& mats, do
   }
 }
 
-// After a completed step: D^(1/3) into [0, its cap], and D from it.
+// After a completed step: D^(1/3) into [0, its cap], and D from it, for the rows whose step
+// it was (Rows::all after a global step).
 template <int D>
-void clamp_damage(ParticleSet<D>& ps) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+void clamp_damage(ParticleSet<D>& ps, Rows rows) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::size_t i = rows[r];
     const double c = std::clamp(ps.damage_cbrt[i], 0.0, damage_cbrt_cap(ps.n_active_flaws[i], ps.n_flaws[i]));
     ps.damage_cbrt[i] = c;
     ps.damage[i] = c * c * c;

@@ -12,9 +12,10 @@ namespace isph::physics {
 
 template <int D, class K>
 void density_summation(ParticleSet<D>& ps, const NeighbourList& nl, const Periodicity<D>& per) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const double hi = ps.h[i];
     double rho = ps.m[i] * K::template W<D>(0.0, hi);
     for (std::uint64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {

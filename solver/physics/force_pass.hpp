@@ -40,7 +40,7 @@ namespace isph::physics {
 // alphas and beta_ij = alpha_ij beta / alpha (physics/morris_monaghan.hpp).
 template <int D, class K, ViscositySwitch Sw = ViscositySwitch::none>
 void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
   const double* x = ps.x.data()->data();
   const double* v = ps.v.data()->data();
   const double* m = ps.m.data();
@@ -61,7 +61,8 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
   const double alpha = fp.alpha, beta = fp.beta;
   const double beta_per_alpha = alpha > 0.0 ? beta / alpha : 0.0;
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     double xi[3], vi[3];
     for (int a = 0; a < 3; ++a) {
       xi[a] = a < D ? x[D * i + a] : 0.0;
@@ -143,7 +144,7 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
 //    keep the plain gradient.
 template <int D, class K, bool ArtStress, GradientCorrection Corr>
 void solid_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForceParams<D>& fp) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
   const auto* x = ps.x.data();
   const auto* v = ps.v.data();
   const double* m = ps.m.data();
@@ -151,7 +152,8 @@ void solid_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
   const double* h = ps.h.data();
   const double* cs = ps.cs.data();
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const Vec<D> xi = x[i], vi = v[i];
     const double hi = h[i], ci = cs[i], rhoi = rho[i];
     Vec<D> acc = Vec<D>::Zero();

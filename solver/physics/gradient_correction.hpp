@@ -22,9 +22,10 @@ inline constexpr double kCorrectionMinDet = 0.05;
 
 template <int D, class K>
 void gradient_correction_pass(ParticleSet<D>& ps, const NeighbourList& nl, const Periodicity<D>& per) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const Vec<D> xi = ps.x[i];
     const double hi = ps.h[i];
     Mat<D> M = Mat<D>::Zero();

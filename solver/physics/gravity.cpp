@@ -88,7 +88,7 @@ void gravity_direct_at(const std::vector<Vec<D>>& x, const std::vector<double>& 
 
 template <int D, class K>
 void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, double G, std::vector<Vec<D>>& a,
-                  std::vector<double>& phi) {
+                  std::vector<double>& phi, Rows rows) {
   const std::size_t n = tree.size();
   const auto& nodes = tree.nodes();
   const auto& mom = moments.nodes();
@@ -113,6 +113,9 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
     for (std::int64_t bi = 0; bi < n_buckets; ++bi) {
       const TreeNode<D>& bucket = nodes[buckets[bi]];
       const Vec<D> bc = bucket.centre(), bh = bucket.half();
+      bool any = false;  // a row in the bucket (all of them without individual steps)
+      for (std::uint32_t k = bucket.begin; k < bucket.end && !any; ++k) any = rows.contains(index[k]);
+      if (!any) continue;
 
       // The interaction lists of the bucket, in depth-first order.
       wl.cells.clear();
@@ -140,6 +143,7 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
       }
 
       for (std::uint32_t k = bucket.begin; k < bucket.end; ++k) {
+        if (!rows.contains(index[k])) continue;
         const Vec<D> xi = xs[k];
         const double hi = hs[k];
         Vec<D> acc = Vec<D>::Zero();
@@ -188,8 +192,11 @@ void adaptive_softening_correction(const ParticleSet<D>& ps, const NeighbourList
     // Z_i = -(h_i / (3 rho_i)) dW/dh_i with dW/dh_i = -(G/2) m_i s.
     z[i] = G * m[i] * hi * s / (6.0 * ps.rho[i]);
   }
+  // z above for every particle (a neighbour's z enters the pair), the force for the rows.
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const Vec<D> xi = x[i];
     const double hi = h[i], zi = z[i], mi = m[i];
     Vec<D> f = Vec<D>::Zero();
@@ -239,7 +246,7 @@ template <class K>
 void GravityPass<D>::eval_tree(GravityPass& g, ParticleSet<D>& ps, const Octree<D>& tree, const NeighbourList& nl) {
   if (tree.size() != ps.n) throw std::logic_error("gravity: the tree was not built over these particles");
   g.moments_.compute(tree, ps.m, g.theta_);
-  gravity_tree<D, K>(tree, g.moments_, g.G_, ps.a_grav, ps.phi);
+  gravity_tree<D, K>(tree, g.moments_, g.G_, ps.a_grav, ps.phi, nl.rows(ps.n));
   g.correct<K>(ps, nl);
 }
 
@@ -252,9 +259,9 @@ void GravityPass<D>::correct(ParticleSet<D>& ps, const NeighbourList& nl) {
 template <int D>
 void GravityPass<D>::operator()(ParticleSet<D>& ps, const Octree<D>& tree, const NeighbourList& nl) {
   eval_(*this, ps, tree, nl);
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) ps.dv[i] += ps.a_grav[i];
+  for (std::int64_t r = 0; r < rows.count; ++r) ps.dv[rows[r]] += ps.a_grav[rows[r]];
 }
 
 #define ISPH_GRAVITY_KERNEL(K)                                                                                    \
@@ -265,7 +272,7 @@ void GravityPass<D>::operator()(ParticleSet<D>& ps, const Octree<D>& tree, const
                                         const std::vector<double>&, double, const std::vector<std::size_t>&,      \
                                         std::vector<Vec<3>>&, std::vector<double>&);                              \
   template void gravity_tree<3, K>(const Octree<3>&, const GravityMoments<3>&, double, std::vector<Vec<3>>&,      \
-                                   std::vector<double>&);                                                         \
+                                   std::vector<double>&, Rows);                                                       \
   template void adaptive_softening_correction<3, K>(const ParticleSet<3>&, const NeighbourList&, double, double,  \
                                                     double, std::vector<double>&, std::vector<Vec<3>>&);
 ISPH_GRAVITY_KERNEL(CubicSpline)

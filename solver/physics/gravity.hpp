@@ -143,10 +143,12 @@ void gravity_direct_at(const std::vector<Vec<D>>& x, const std::vector<double>& 
 // farther than its opening radius from its centre of mass and no pair between bucket and node
 // is within a kernel support (so the multipole sees only unsoftened pairs); otherwise its
 // leaves are summed pair by pair with softening. Every particle's sum is gathered by one
-// thread in the fixed walk order: bitwise the same for any thread count.
+// thread in the fixed walk order: bitwise the same for any thread count. Only the particles
+// in `rows` are summed (individual time steps: the active ones; a bucket without one is not
+// walked); the others keep their a and phi.
 template <int D, class K>
 void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, double G, std::vector<Vec<D>>& a,
-                  std::vector<double>& phi);
+                  std::vector<double>& phi, Rows rows = {});
 
 // The correction for adaptive softening (Price & Monaghan 2007, §2.3), for h_i = eta
 // (m_i/rho_i)^(1/3) and drho_i/dt = sum_j m_j v_ij . g_ij with g_ij the mean kernel gradient
@@ -154,7 +156,8 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
 // sum_i Z_i drho_i/dt, Z_i = -(h_i/(3 rho_i)) dW/dh_i, dW/dh_i = -(G/2) m_i sum_j m_j dPhi_ij/dh_i;
 // the pair force m_i a_i = -sum_j (Z_i m_j + Z_j m_i) g_ij does the opposite work and is
 // antisymmetric, so energy and momentum are conserved in continuous time. Particles whose h
-// sits at h_min or h_max (> 0) have Z = 0. Adds to a (acceleration) and uses z as scratch.
+// sits at h_min or h_max (> 0) have Z = 0. Adds to a (acceleration) of the rows nl names and
+// uses z as scratch; Z is summed for every particle, so every list must be complete.
 template <int D, class K>
 void adaptive_softening_correction(const ParticleSet<D>& ps, const NeighbourList& nl, double G, double h_min,
                                    double h_max, std::vector<double>& z, std::vector<Vec<D>>& a);

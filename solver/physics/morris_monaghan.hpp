@@ -29,9 +29,10 @@ inline double alpha_rate(double alpha, double div_v, double cs, double h, const 
 template <int D, class K>
 void morris_monaghan_pass(ParticleSet<D>& ps, const NeighbourList& nl, const Periodicity<D>& per,
                           const MorrisMonaghanParams& p) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const DivCurl dc = velocity_div_curl<D, K>(ps, nl, per, static_cast<std::size_t>(i));
     ps.dalpha_visc[i] = alpha_rate(ps.alpha_visc[i], dc.div, ps.cs[i], ps.h[i], p);
   }

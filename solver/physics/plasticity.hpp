@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "particles/particle_set.hpp"
+#include "particles/rows.hpp"
 #include "physics/strength.hpp"
 
 namespace isph::physics {
@@ -30,15 +31,16 @@ inline ReturnResult von_mises_return(Mat<D>& S, double yield, double mu) noexcep
   return {f, mu > 0.0 ? (s_eq - yield) / (3.0 * mu) : 0.0};
 }
 
-// After a step: every solid particle of a material with a yield stress. yield[m] = 0 means
-// no yield (a gas, or a material without strength). With Damage the yield stress is
-// (1 - D) Y (Benz & Asphaug 1994), applied to the stored S (the force sees (1 - D) S); a fully
+// After a step: every solid particle among the rows (Rows::all after a global step) of a
+// material with a yield stress. yield[m] = 0 means no yield (a gas, or a material without
+// strength). With Damage the yield stress is (1 - D) Y (Benz & Asphaug 1994), applied to the stored S (the force sees (1 - D) S); a fully
 // damaged particle keeps no deviator.
 template <int D, bool Damage = false>
-void plasticity_pass(ParticleSet<D>& ps, const std::vector<double>& yield, const std::vector<double>& shear_modulus) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+void plasticity_pass(ParticleSet<D>& ps, const std::vector<double>& yield, const std::vector<double>& shear_modulus,
+                     Rows rows) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::size_t i = rows[r];
     const int m = ps.material[i];
     if (!(yield[m] > 0.0)) continue;
     double y = yield[m];

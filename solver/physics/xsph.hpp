@@ -10,9 +10,10 @@ namespace isph::physics {
 
 template <int D, class K>
 void xsph_velocity(ParticleSet<D>& ps, const NeighbourList& nl, const Periodicity<D>& per, double eps) {
-  const std::int64_t n = static_cast<std::int64_t>(ps.n);
+  const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     Vec<D> sum = Vec<D>::Zero();
     for (std::uint64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const std::uint32_t j = nl.index[k];

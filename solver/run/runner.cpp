@@ -578,6 +578,12 @@ class Runner {
     // integrator, checks, re-sorts): what a thread count cannot share out if it grows.
     j["steps_s"] = steps_s_;
     j["steps_outside_passes_s"] = steps_s_ - steps_passes_s_;
+    j["stepping"] = scene_.time.stepping == Stepping::individual ? "individual" : "global";
+    if (scene_.time.stepping == Stepping::individual) {  // this process's sub-steps (a step is a block)
+      j["substeps"] = integ_.substeps();
+      j["particle_updates"] = integ_.particle_updates();
+      j["finest_bin"] = integ_.finest_bin();
+    }
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;
     write_text_atomic(opt_.out_dir / "result.json", j.dump(2) + "\n");

@@ -37,6 +37,8 @@ constexpr std::array<EnumName<DensityMethod>, 2> kDensity{
 constexpr std::array<EnumName<Integrator>, 3> kIntegrators{{{"predictor_corrector", Integrator::predictor_corrector},
                                                              {"rk2_adaptive", Integrator::rk2_adaptive},
                                                              {"leapfrog", Integrator::leapfrog}}};
+constexpr std::array<EnumName<Stepping>, 2> kStepping{
+    {{"global", Stepping::global}, {"individual", Stepping::individual}}};
 constexpr std::array<EnumName<Plasticity>, 2> kPlasticity{
     {{"none", Plasticity::none}, {"von_mises", Plasticity::von_mises}}};
 constexpr std::array<EnumName<DamageModel>, 2> kDamage{
@@ -148,7 +150,18 @@ void read_gravity(YamlReader r, GravityConfig& g) {
 
 void read_time(YamlReader r, TimeConfig& t) {
   r.require("end", t.end, positive);
+  const bool integrator_set = r.has("integrator");
   r.get("integrator", t.integrator, kIntegrators);
+  r.get("stepping", t.stepping, kStepping);
+  r.get("bins", t.bins, in_closed(0, 30));
+  // Individual steps kick, drift and kick each particle as the leapfrog does (one evaluation
+  // per step): that is their integrator, and the only one.
+  if (t.stepping == Stepping::individual) {
+    if (integrator_set && t.integrator != Integrator::leapfrog)
+      r.fail("integrator", "expected leapfrog with stepping: individual (each particle's step is a "
+                           "kick-drift-kick), got " + std::string(t.integrator == Integrator::rk2_adaptive ? "rk2_adaptive" : "predictor_corrector"));
+    t.integrator = Integrator::leapfrog;
+  }
   r.get("courant", t.courant, in_left_open(0.0, 1.0));
   r.get("tolerance", t.tolerance, positive);
   r.get("dt_initial", t.dt_initial, non_negative);

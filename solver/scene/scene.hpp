@@ -14,6 +14,9 @@
 namespace isph {
 
 enum class Integrator { predictor_corrector, rk2_adaptive, leapfrog };
+// global: one step for all particles; individual: power-of-two time bins per particle
+// (integrate/individual_steps.cpp), kick-drift-kick as the leapfrog.
+enum class Stepping { global, individual };
 enum class ShapeType { sphere, box, spheroid, shell, file };
 // Layout of a particle file (io/particle_file.hpp): our snapshots, or a SWIFT initial condition.
 enum class ParticleFileFormat { isph, swift };
@@ -69,6 +72,8 @@ struct GravityConfig {
 struct TimeConfig {
   double end = 0.0;
   Integrator integrator = Integrator::predictor_corrector;
+  Stepping stepping = Stepping::global;
+  int bins = 10;                // individual: a block is at most 2^bins of its smallest step (0: one step for all)
   double courant = 0.3;
   double tolerance = 1e-4;
   double dt_initial = 0.0;      // 0: from the Courant condition

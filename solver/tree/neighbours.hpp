@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "particles/rows.hpp"
 #include "tree/octree.hpp"
 #include "tree/periodicity.hpp"
 
@@ -14,7 +15,16 @@ namespace isph {
 struct NeighbourList {
   std::vector<std::uint64_t> offset;  // size n+1
   std::vector<std::uint32_t> index;   // neighbours of i: index[offset[i] .. offset[i+1])
+  // The rows an evaluation updates (particles/rows.hpp): all when `all_rows`, else `active`.
+  // A list need only be complete for those rows; the others may be empty.
+  bool all_rows = true;
+  std::vector<std::uint32_t> active;
+  std::vector<std::uint8_t> active_mask;  // 1 for the particles in `active`
   std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
+  Rows rows(std::size_t n) const {
+    return all_rows ? Rows::all(n)
+                    : Rows{active.data(), static_cast<std::int64_t>(active.size()), active_mask.data()};
+  }
   std::size_t bytes() const {
     return offset.capacity() * sizeof(std::uint64_t) + index.capacity() * sizeof(std::uint32_t);
   }

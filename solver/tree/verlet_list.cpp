@@ -20,22 +20,27 @@ inline bool within(const Vec<D>& xi, const Vec<D>& xj, double hi, double hj, dou
   return dx.squaredNorm() < s2 * r * r;
 }
 
+// Only the rows out names get their lists (the others are left empty): with individual time
+// steps an evaluation needs the lists of its active particles alone.
 template <int D, bool Periodic>
 void filter_lists(const NeighbourList& cand, const std::vector<Vec<D>>& x, const std::vector<double>& h,
                   double support, const Periodicity<D>& per, NeighbourList& out) {
   const std::int64_t n = static_cast<std::int64_t>(x.size());
+  const Rows rows = out.rows(x.size());
   const double s2 = support * support;
   const Vec<D>* xs = x.data();
   const double* hs = h.data();
   const std::uint32_t* ci = cand.index.data();
   const std::uint64_t* co = cand.offset.data();
-  out.offset.resize(static_cast<std::size_t>(n) + 1);
+  if (rows.everyone()) out.offset.resize(static_cast<std::size_t>(n) + 1);
+  else out.offset.assign(static_cast<std::size_t>(n) + 1, 0);
   std::uint64_t* off = out.offset.data();
   off[0] = 0;
   // Counting first and writing second tests every candidate twice, but needs no buffer of
   // the candidates' size: the test is a few flops on data the first pass left in cache.
 #pragma omp parallel for schedule(static, 1024)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const Vec<D> xi = xs[i];
     const double hi = hs[i];
     std::uint64_t c = 0;
@@ -46,7 +51,8 @@ void filter_lists(const NeighbourList& cand, const std::vector<Vec<D>>& x, const
   out.index.resize(off[n]);
   std::uint32_t* dst = out.index.data();
 #pragma omp parallel for schedule(static, 1024)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t r = 0; r < rows.count; ++r) {
+    const std::int64_t i = static_cast<std::int64_t>(rows[r]);
     const Vec<D> xi = xs[i];
     const double hi = hs[i];
     // Branch-free: every candidate is written, the slot advances only over accepted ones;

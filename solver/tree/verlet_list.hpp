@@ -32,7 +32,8 @@ class VerletList {
   bool stale(const std::vector<Vec<D>>& x, const std::vector<double>& h) const;
   // New candidates from a tree built (or refit) from x and h.
   void rebuild(const Octree<D>& tree, const std::vector<Vec<D>>& x, const std::vector<double>& h);
-  // The exact lists |x_i - x_j| < support max(h_i, h_j) from the candidates (not stale).
+  // The exact lists |x_i - x_j| < support max(h_i, h_j) from the candidates (not stale), for
+  // the rows out names (NeighbourList::rows); the other rows' lists are left empty.
   void filter(const std::vector<Vec<D>>& x, const std::vector<double>& h, NeighbourList& out) const;
   void invalidate() noexcept { valid_ = false; }
 

@@ -190,6 +190,37 @@ bodies:
      velocity: [20, 0, 0]}
 )",
      40, 13},
+    // Individual steps: a checkpoint falls between blocks, where every particle is synchronised
+    // and the rates of the last evaluation are those of the file; the bins are made afresh.
+    {"hydro_1d_sod_individual", R"(scene: sod
+dimensions: 1
+sph: {kernel: cubic_spline, density: summation}
+time: {end: 0.2, stepping: individual}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.4}}
+bodies:
+  - {name: left, material: gas, shape: {type: box, min: [0, 0, 0], max: [1, 0, 0]},
+     spacing: 0.01, state: {density: 1.0, pressure: 1.0}}
+  - {name: right, material: gas, shape: {type: box, min: [1, 0, 0], max: [2, 0, 0]},
+     spacing: 0.08, state: {density: 0.125, pressure: 0.1}}
+domain: {min: [0, 0, 0], max: [2, 0, 0], periodic: [true, false, false]}
+)",
+     20, 7},
+    {"damage_2d_individual", R"(scene: rod
+dimensions: 2
+physics: {strength: true, damage: grady_kipp, plasticity: von_mises, artificial_stress: true}
+time: {end: 1.0e-5, stepping: individual}
+seed: 77
+materials:
+  - {name: rock, eos: {type: murnaghan, rho0: 2700, K: 2.67e10, n: 4}, shear_modulus: 2.27e10, yield_stress: 1.0e8,
+     weibull: {k: 6.0e30, m: 8.5}}
+bodies:
+  - {name: left, material: rock, shape: {type: box, min: [-0.02, 0, 0], max: [0.0, 0.006, 0]}, spacing: 1.0e-3,
+     velocity: [-20, 0, 0]}
+  - {name: right, material: rock, shape: {type: box, min: [0.0, 0, 0], max: [0.02, 0.006, 0]}, spacing: 1.0e-3,
+     velocity: [20, 0, 0]}
+)",
+     20, 7},
     // {"gravity_3d_barnes_hut", ...},  with physics.gravity: barnes_hut
 };
 
