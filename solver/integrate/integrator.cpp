@@ -133,6 +133,49 @@ void TimeIntegrator<D>::sort_particles(State<D>& s) {
 }
 
 template <int D>
+void TimeIntegrator<D>::save_start(const std::vector<Slot>& sl) {
+  y0_.resize(sl.size());
+  f0_.resize(sl.size());
+  for (std::size_t k = 0; k < sl.size(); ++k) {
+    y0_[k].resize(sl[k].len);
+    f0_[k].resize(sl[k].len);
+    copy_parallel(sl[k].y, sl[k].len, y0_[k].data());
+    copy_parallel(sl[k].dy, sl[k].len, f0_[k].data());
+  }
+}
+
+template <int D>
+void TimeIntegrator<D>::predict(const std::vector<Slot>& sl, double dt, bool leapfrog) {
+  // Euler predictor; with the leapfrog the positions drift with v0 + dt/2 a0 (slot 1 is v).
+  for (std::size_t k = 0; k < sl.size(); ++k) {
+    double* y = sl[k].y;
+    const double *a = y0_[k].data(), *f = f0_[k].data();
+    const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + dt * f[q];
+  }
+  if (leapfrog) {
+    double* y = sl[0].y;
+    const double* f = f0_[1].data();
+    const std::int64_t len = static_cast<std::int64_t>(sl[0].len);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t q = 0; q < len; ++q) y[q] += 0.5 * dt * dt * f[q];
+  }
+}
+
+template <int D>
+void TimeIntegrator<D>::correct(const std::vector<Slot>& sl, double dt, bool leapfrog) {
+  // Trapezoidal corrector; the leapfrog's closing kick keeps the positions as drifted.
+  for (std::size_t k = leapfrog ? 1 : 0; k < sl.size(); ++k) {
+    double* y = sl[k].y;
+    const double *a = y0_[k].data(), *f = f0_[k].data(), *g = sl[k].dy;
+    const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + 0.5 * dt * (f[q] + g[q]);
+  }
+}
+
+template <int D>
 void TimeIntegrator<D>::step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const {
   std::ostringstream msg;
   msg << "time step " << dt << " s fell below the floor " << dt_min << " s at step " << s.step << ", t = " << s.t
@@ -149,6 +192,7 @@ template <int D>
 StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   const auto& tc = model_.scene().time;
   if (tc.stepping == Stepping::individual) return step_individual(s, t_limit);
+  if (model_.scene().gravity.every > 1) return step_multirate(s, t_limit);
   const bool adaptive = tc.integrator == Integrator::rk2_adaptive;
   const bool leapfrog = tc.integrator == Integrator::leapfrog;
   StepReport rep;
@@ -162,15 +206,8 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   if (s.step == 0 && tc.dt_initial > 0.0) rep.choice.take(tc.dt_initial, StepLimit::maximum, -1);
 
   auto sl = slots(s);
-  y0_.resize(sl.size());
-  f0_.resize(sl.size());
+  save_start(sl);
   ypred_.resize(sl.size());
-  for (std::size_t k = 0; k < sl.size(); ++k) {
-    y0_[k].resize(sl[k].len);
-    f0_[k].resize(sl[k].len);
-    copy_parallel(sl[k].y, sl[k].len, y0_[k].data());
-    copy_parallel(sl[k].dy, sl[k].len, f0_[k].data());
-  }
   const double t0 = s.t;
   double dt = rep.choice.dt;
   for (int attempt = 0;; ++attempt) {
@@ -185,35 +222,14 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
     }
     const double dt_min = tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
     if (!(dt >= dt_min) && !lands) step_floor_error(s, dt, dt_min, rep.choice);
-    // Predictor (leapfrog: the positions drift with v0 + dt/2 a0; slot 1 is v).
-    for (std::size_t k = 0; k < sl.size(); ++k) {
-      double* y = sl[k].y;
-      const double *a = y0_[k].data(), *f = f0_[k].data();
-      const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + dt * f[q];
-    }
-    if (leapfrog) {
-      double* y = sl[0].y;
-      const double* f = f0_[1].data();
-      const std::int64_t len = static_cast<std::int64_t>(sl[0].len);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t q = 0; q < len; ++q) y[q] += 0.5 * dt * dt * f[q];
-    }
+    predict(sl, dt, leapfrog);
     s.t = lands ? t_limit : t0 + dt;
     model_.wrap_positions(s);
     if (adaptive)
       for (std::size_t k = 0; k < sl.size(); ++k) ypred_[k].assign(sl[k].y, sl[k].y + sl[k].len);
     model_.derivatives(s);
     sl = slots(s);
-    // Corrector (leapfrog: the closing kick; the positions stay as drifted).
-    for (std::size_t k = leapfrog ? 1 : 0; k < sl.size(); ++k) {
-      double* y = sl[k].y;
-      const double *a = y0_[k].data(), *f = f0_[k].data(), *g = sl[k].dy;
-      const std::int64_t len = static_cast<std::int64_t>(sl[k].len);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t q = 0; q < len; ++q) y[q] = a[q] + 0.5 * dt * (f[q] + g[q]);
-    }
+    correct(sl, dt, leapfrog);
     if (!adaptive) break;
     rep.error = error_estimate(s, dt);
     const double grow = rep.error > 0.0 ? 0.9 * std::sqrt(tc.tolerance / rep.error) : 2.0;

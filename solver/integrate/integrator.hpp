@@ -56,6 +56,14 @@ class TimeIntegrator {
   std::vector<Slot> slots(State<D>& s) const;
   double error_estimate(State<D>& s, double dt) const;
   [[noreturn]] void step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const;
+  // The step's start (y0, f0 from the slots), the predictor and the corrector (leapfrog: the
+  // drift with dt/2 a0, and the kick that leaves the positions as drifted).
+  void save_start(const std::vector<Slot>& sl);
+  void predict(const std::vector<Slot>& sl, double dt, bool leapfrog);
+  void correct(const std::vector<Slot>& sl, double dt, bool leapfrog);
+  // gravity.every > 1 (integrate/multirate_gravity.cpp): one long step of gravity kicks
+  // around leapfrog steps with the other forces.
+  StepReport step_multirate(State<D>& s, double t_limit);
   // time.stepping: individual (integrate/individual_steps.cpp): one block, from all particles
   // synchronised to all synchronised again.
   StepReport step_individual(State<D>& s, double t_limit);

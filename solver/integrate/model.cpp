@@ -70,7 +70,7 @@ void Model<D>::find_neighbours(State<D>& s) {
   // with gravity the lists are filtered for all rows, whichever rows the passes compute.
   const bool rows_only = !nl_.all_rows;
   if (gravity && rows_only) nl_.all_rows = true;
-  finder_.update(tree_, s.ps.x, s.ps.h, gravity, nl_);
+  finder_.update(tree_, s.ps.x, s.ps.h, gravity && !fast_only_, nl_);
   lists_complete_ = nl_.all_rows;
   if (gravity && rows_only) nl_.all_rows = false;
 }

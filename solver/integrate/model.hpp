@@ -24,6 +24,7 @@ struct Pass {
   std::function<void(State<D>&)> run;
   double seconds = 0.0;  // accumulated wall time
   long calls = 0;
+  bool slow = false;     // gravity with gravity.every > 1: evaluated on the long step only
 };
 
 // Per-material constants the passes need, resolved from the scene.
@@ -47,6 +48,11 @@ class Model {
 
   // Every time derivative of the state, by the ordered passes.
   void derivatives(State<D>& s);
+  // With gravity.every > 1 (integrate/multirate_gravity.cpp): the passes but gravity (dv
+  // without it), and gravity alone (a_grav, phi; the tree built afresh, the lists of the last
+  // evaluation). Without, derivatives() runs both.
+  void fast_derivatives(State<D>& s);
+  void slow_derivatives(State<D>& s);
   // The largest stable step from the derivatives just computed, with its cause.
   StepChoice time_step(const State<D>& s) const;
   // Each row's own largest stable step into dt[i] (individual time steps); returns the
@@ -108,6 +114,7 @@ class Model {
   double support_ = 2.0;
   NeighbourFinder<D> finder_;
   bool lists_complete_ = false;
+  bool fast_only_ = false;  // inside fast_derivatives
   std::vector<Pass<D>> passes_;
 };
 

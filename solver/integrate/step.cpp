@@ -113,12 +113,17 @@ void Model<D>::build_passes() {
   if (sc.physics.strength)  // dS/dt from the grad_v the force pass gathered
     add("stress_rate", [this](State<D>& s) { physics::stress_rate_pass<D>(s.ps, shear_modulus_); });
   if (sc.physics.gravity != GravityMethod::none)  // adds a_grav to the dv the force pass assigned
+  {
+    const bool slow = sc.gravity.every > 1;  // then the integrator kicks with a_grav itself
     add("gravity", [this, g = std::make_shared<physics::GravityPass<D>>(
                                 physics::GravityParams{sc.gravity.theta, sc.gravity.G, sc.physics.gravity,
-                                                       sc.sph.kernel, sc.sph.adaptive_h, sc.sph.h_min, sc.sph.h_max},
+                                                       sc.sph.kernel, sc.sph.adaptive_h, sc.sph.h_min, sc.sph.h_max,
+                                                       !slow},
                                 per_)](State<D>& s) {
       (*g)(s.ps, tree_, nl_);
     });
+    passes_.back().slow = slow;
+  }
   if (sc.sph.xsph > 0.0)
     add("xsph", dispatch_kernel(sc.sph.kernel, [this, eps = sc.sph.xsph](auto k) {
           using K = decltype(k);
@@ -135,19 +140,43 @@ void Model<D>::build_passes() {
     });
 }
 
+namespace {
+
 template <int D>
-void Model<D>::derivatives(State<D>& s) {
-  for (auto& pass : passes_) {
-    const double t0 = omp_get_wtime();
-    pass.run(s);
-    pass.seconds += omp_get_wtime() - t0;
-    ++pass.calls;
-  }
+void run_pass(Pass<D>& pass, State<D>& s) {
+  const double t0 = omp_get_wtime();
+  pass.run(s);
+  pass.seconds += omp_get_wtime() - t0;
+  ++pass.calls;
 }
 
-#define ISPH_INSTANTIATE(D)                     \
-  template void Model<D>::build_passes();       \
-  template void Model<D>::derivatives(State<D>&);
+}  // namespace
+
+template <int D>
+void Model<D>::derivatives(State<D>& s) {
+  for (auto& pass : passes_) run_pass(pass, s);
+}
+
+template <int D>
+void Model<D>::fast_derivatives(State<D>& s) {
+  fast_only_ = true;  // the neighbour pass need not build the tree for gravity
+  for (auto& pass : passes_)
+    if (!pass.slow) run_pass(pass, s);
+  fast_only_ = false;
+}
+
+template <int D>
+void Model<D>::slow_derivatives(State<D>& s) {
+  tree_.build(s.ps.x, s.ps.h);
+  for (auto& pass : passes_)
+    if (pass.slow) run_pass(pass, s);
+}
+
+#define ISPH_INSTANTIATE(D)                           \
+  template void Model<D>::build_passes();             \
+  template void Model<D>::derivatives(State<D>&);     \
+  template void Model<D>::fast_derivatives(State<D>&); \
+  template void Model<D>::slow_derivatives(State<D>&);
 ISPH_INSTANTIATE(1)
 ISPH_INSTANTIATE(2)
 ISPH_INSTANTIATE(3)

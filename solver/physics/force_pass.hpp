@@ -2,7 +2,8 @@
 // The SPH pair loop: momentum, energy and continuity equations, written once and compiled for
 // the kernel and for the physics a scene needs (template flags, never a run-time branch per
 // pair). Gather form: particle i sums over its neighbours and writes only its own entries, so
-// the result does not depend on the thread count.
+// the result does not depend on the thread count. The loops run over the rows the list names
+// (every particle, or with individual time steps the active ones: particles/rows.hpp).
 //
 //   dv_i/dt   = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
 //   du_i/dt   = -sum_j m_j (sigma_i/rho_i^2) : (v_ij (x) grad_i W_ij) + 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij

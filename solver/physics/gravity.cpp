@@ -218,6 +218,7 @@ GravityPass<D>::GravityPass(const GravityParams& params, const Periodicity<D>& p
     : G_(params.G),
       theta_(params.theta),
       adaptive_(params.adaptive_h),
+      add_to_dv_(params.add_to_dv),
       h_min_(params.h_min),
       h_max_(params.h_max) {
   if constexpr (D != 3) {
@@ -259,6 +260,7 @@ void GravityPass<D>::correct(ParticleSet<D>& ps, const NeighbourList& nl) {
 template <int D>
 void GravityPass<D>::operator()(ParticleSet<D>& ps, const Octree<D>& tree, const NeighbourList& nl) {
   eval_(*this, ps, tree, nl);
+  if (!add_to_dv_) return;
   const Rows rows = nl.rows(ps.n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < rows.count; ++r) ps.dv[rows[r]] += ps.a_grav[rows[r]];

@@ -173,6 +173,7 @@ struct GravityParams {
   KernelType kernel = KernelType::cubic_spline;  // the softening kernel (the run's kernel)
   bool adaptive_h = true;        // with it, the adaptive-softening correction
   double h_min = 0.0, h_max = 0.0;
+  bool add_to_dv = true;         // false: a_grav only (multiple time stepping kicks with it)
 };
 
 template <int D> class GravityPass {
@@ -190,7 +191,7 @@ template <int D> class GravityPass {
   template <class K> void correct(ParticleSet<D>& ps, const NeighbourList& nl);
 
   double G_ = 0.0, theta_ = 0.5;
-  bool adaptive_ = false;
+  bool adaptive_ = false, add_to_dv_ = true;
   double h_min_ = 0.0, h_max_ = 0.0;
   Eval eval_ = nullptr;
   GravityMoments<D> moments_;

@@ -579,10 +579,12 @@ class Runner {
     j["steps_s"] = steps_s_;
     j["steps_outside_passes_s"] = steps_s_ - steps_passes_s_;
     j["stepping"] = scene_.time.stepping == Stepping::individual ? "individual" : "global";
-    if (scene_.time.stepping == Stepping::individual) {  // this process's sub-steps (a step is a block)
+    // This process's sub-steps: a step is a block of individual steps, or a long step of
+    // gravity.every > 1 around leapfrog steps.
+    if (scene_.time.stepping == Stepping::individual || scene_.gravity.every > 1) {
       j["substeps"] = integ_.substeps();
       j["particle_updates"] = integ_.particle_updates();
-      j["finest_bin"] = integ_.finest_bin();
+      if (scene_.time.stepping == Stepping::individual) j["finest_bin"] = integ_.finest_bin();
     }
     j["last_snapshot"] = last_snapshot_;
     if (!resumed_from_.empty()) j["resumed_from"] = resumed_from_;

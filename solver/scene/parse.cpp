@@ -145,6 +145,7 @@ void read_sph(YamlReader r, SphConfig& s) {
 void read_gravity(YamlReader r, GravityConfig& g) {
   r.get("theta", g.theta, non_negative);
   r.get("G", g.G, positive);
+  r.get("every", g.every, in_closed(1, 1000));
   r.done();
 }
 
@@ -704,6 +705,14 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::string& li
     if (sc.settle && sc.settle->dispersion > 0.0 && sc.physics.gravity == GravityMethod::none)
       r.section("settle").fail("dispersion", "measures the dispersion in units of the escape speed: expected "
                                              "physics.gravity barnes_hut or direct, got none");
+  }
+  if (sc.gravity.every > 1) {  // the long step's kicks wrap the leapfrog's global steps
+    if (sc.physics.gravity == GravityMethod::none)
+      r.section("gravity").fail("every", "evaluates self-gravity every N steps: expected physics.gravity "
+                                         "barnes_hut or direct, got none");
+    if (sc.time.integrator != Integrator::leapfrog || sc.time.stepping != Stepping::global)
+      r.section("time").fail("integrator", "gravity.every > 1 kicks with gravity around the leapfrog's steps: "
+                                           "expected integrator: leapfrog with stepping: global");
   }
   if (r.has("reference")) sc.reference = read_reference(r.section("reference"));
   if (r.has("domain")) sc.domain = read_domain(r.section("domain"));

@@ -67,6 +67,9 @@ struct SphConfig {
 struct GravityConfig {
   double theta = 0.5;
   double G = 6.674e-11;
+  // Multiple time stepping (integrate/multirate_gravity.cpp): gravity evaluated once per
+  // `every` hydrodynamic steps and applied as two half kicks of the long step (1: off).
+  int every = 1;
 };
 
 struct TimeConfig {

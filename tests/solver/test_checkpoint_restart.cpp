@@ -221,7 +221,21 @@ bodies:
      velocity: [20, 0, 0]}
 )",
      20, 7},
-    // {"gravity_3d_barnes_hut", ...},  with physics.gravity: barnes_hut
+    // Gravity every 3 steps (gravity.every): a checkpoint falls between long steps, a_grav and
+    // phi of the positions come back with the leapfrog's derived fields.
+    {"gravity_3d_every", R"(scene: ball
+dimensions: 3
+physics: {gravity: barnes_hut}
+gravity: {G: 1.0, every: 3}
+sph: {kernel: cubic_spline, density: summation}
+time: {end: 0.5, integrator: leapfrog}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.6666666666666667}}
+bodies:
+  - {name: cloud, material: gas, shape: {type: sphere, radius: 1.0}, spacing: 0.25,
+     state: {density: 1.0, specific_energy: 0.05}}
+)",
+     8, 3},
 };
 
 void PrintTo(const RestartCase& c, std::ostream* os) { *os << c.name; }

@@ -285,6 +285,38 @@ TEST(GravityTree, BitwiseSameForOneAndTwoThreads) {
   }
 }
 
+TEST(GravityTree, RowsOnlyGetTheirSumsTheOthersAreLeft) {
+  // Individual time steps walk the tree for the active particles alone (Rows with a mask):
+  // theirs are the full walk's values to the bit, everyone else's entries are not touched.
+  const Cloud c = plummer(3000, 6);
+  Octree<3> tree;
+  tree.build(c.x, c.h);
+  GravityMoments<3> mom;
+  mom.compute(tree, c.m, 0.6);
+  std::vector<Vec<3>> a_all, a_rows;
+  std::vector<double> p_all, p_rows;
+  physics::gravity_tree<3, CubicSpline>(tree, mom, 1.0, a_all, p_all);
+  std::vector<std::uint32_t> list;
+  std::vector<std::uint8_t> mask(c.x.size(), 0);
+  for (std::uint32_t i = 0; i < c.x.size(); i += 7) {
+    list.push_back(i);
+    mask[i] = 1;
+  }
+  a_rows.assign(c.x.size(), Vec<3>::Constant(-1.0));
+  p_rows.assign(c.x.size(), -1.0);
+  physics::gravity_tree<3, CubicSpline>(tree, mom, 1.0, a_rows, p_rows,
+                                        Rows{list.data(), static_cast<std::int64_t>(list.size()), mask.data()});
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (mask[i]) {
+      ASSERT_EQ(p_rows[i], p_all[i]) << i;
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(a_rows[i][k], a_all[i][k]) << i;
+    } else {
+      ASSERT_EQ(p_rows[i], -1.0) << i;
+      ASSERT_EQ(a_rows[i][0], -1.0) << i;
+    }
+  }
+}
+
 namespace {
 
 const char* kSphere = R"(

@@ -1,0 +1,121 @@
+// Multiple time stepping for self-gravity (gravity.every, integrate/multirate_gravity.cpp):
+// the Evrard collapse with gravity every 4 steps against every step, the scenes that cannot
+// have it, and (tests/solver/test_checkpoint_restart.cpp) a bitwise restart.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <numbers>
+
+#include "analysis/conservation.hpp"
+#include "core/error.hpp"
+#include "sim_helpers.hpp"
+
+using namespace isph;
+using isph::testing::fill;
+
+namespace {
+
+const char* kEvrard = R"(scene: evrard
+dimensions: 3
+physics: {gravity: barnes_hut}
+gravity: {theta: 0.5, G: 1.0, every: @EVERY@}
+sph: {kernel: cubic_spline, smoothing: {eta: 1.2, adaptive: true}, density: summation,
+      viscosity: {alpha: 1.0, beta: 2.0}}
+time: {end: 0.8, courant: 0.3, integrator: leapfrog}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.6666666666666667}}
+bodies:
+  - {name: cloud, material: gas, shape: {type: sphere, radius: 1.0}, spacing: 0.14, lattice: hcp,
+     state: {density: 1.0, specific_energy: 0.05}}
+)";
+
+struct Collapse {
+  Totals t0, t1;
+  long gravity_calls = 0, steps = 0, substeps = 0;
+};
+
+// Evrard (1988): M = R = G = 1, rho = 1/(2 pi r), u = 0.05, at rest (as test_gravity_dynamics).
+State<3> evrard_state(const Model<3>& model) {
+  State<3> s = make_initial_state<3>(model.scene(), model.field_groups());
+  const double m = 1.0 / double(s.ps.n);
+  for (std::size_t i = 0; i < s.ps.n; ++i) {
+    const double r = s.ps.x[i].norm();
+    s.ps.x[i] *= std::sqrt(r);
+    const double rn = std::max(r * std::sqrt(r), 0.02);
+    s.ps.m[i] = m;
+    s.ps.rho[i] = 1.0 / (2.0 * std::numbers::pi * rn);
+    s.ps.h[i] = 1.2 * std::cbrt(m / s.ps.rho[i]);
+    s.ps.u[i] = 0.05;
+  }
+  return s;
+}
+
+Collapse collapse(int every) {
+  const Scene sc = parse_scene_text(fill(kEvrard, {{"EVERY", std::to_string(every)}}), "evrard.yaml");
+  Collapse c;
+  {  // the energies at the start: a first evaluation of the same state
+    Model<3> m0(sc);
+    State<3> s0 = evrard_state(m0);
+    m0.derivatives(s0);
+    c.t0 = compute_totals(s0.ps);
+  }
+  Model<3> model(sc);
+  State<3> s = evrard_state(model);
+  TimeIntegrator<3> integ(model);
+  while (s.t < sc.time.end) integ.step(s, sc.time.end);
+  c.t1 = compute_totals(s.ps);
+  for (const auto& p : model.passes())
+    if (std::strcmp(p.name, "gravity") == 0) c.gravity_calls = p.calls;
+  c.steps = s.step;
+  c.substeps = integ.substeps();
+  return c;
+}
+
+}  // namespace
+
+TEST(MultirateGravity, EvrardCollapseWithGravityEveryFourSteps) {
+  // The collapse is gravity's own problem (free fall in t ~ 1, the steps a few hundredths),
+  // the hardest case for a long gravity step: the kinetic energy at t = 0.8 and the energy
+  // error stay near those of gravity at every step, for a quarter of the tree walks.
+  // Measured (2,187 particles): every 1: 115 steps, 116 gravity evaluations, E_kin 0.26942,
+  // energy error 2.2e-5; every 4: 29 long steps of 138 inner ones, 30 evaluations, E_kin
+  // 0.26995 (+0.2 %), energy error 6.0e-4. Bounds: 0.5 %, 1e-3, 0.35 of the evaluations.
+  const Collapse a = collapse(1), b = collapse(4);
+  const double ea = std::abs(a.t1.e_total() - a.t0.e_total()) / std::abs(a.t0.e_total());
+  const double eb = std::abs(b.t1.e_total() - b.t0.e_total()) / std::abs(b.t0.e_total());
+  std::printf("Evrard to t = 0.8: every 1: %ld steps, %ld gravity evaluations, E_kin %.5f, energy error %.3e; "
+              "every 4: %ld long steps, %ld inner, %ld gravity evaluations, E_kin %.5f, energy error %.3e\n",
+              a.steps, a.gravity_calls, a.t1.e_kin, ea, b.steps, b.substeps, b.gravity_calls, b.t1.e_kin, eb);
+  EXPECT_GT(a.t1.e_kin, 0.2);
+  EXPECT_NEAR(b.t1.e_kin, a.t1.e_kin, 0.005 * a.t1.e_kin);
+  EXPECT_LT(eb, 1e-3);
+  EXPECT_LT(static_cast<double>(b.gravity_calls), 0.35 * static_cast<double>(a.gravity_calls));
+}
+
+TEST(MultirateGravity, RefusedWhereItCannotWork) {
+  const char* text = R"(scene: s
+dimensions: 3
+physics: {gravity: @G@}
+gravity: {every: 4}
+time: {end: 1.0, @TIME@}
+materials:
+  - {name: gas, eos: {type: ideal_gas, gamma: 1.4}}
+bodies:
+  - {name: a, material: gas, shape: {type: sphere, radius: 1.0}, spacing: 0.5, state: {density: 1.0, pressure: 1.0}}
+)";
+  auto error_of = [&](const char* g, const char* time) -> std::string {
+    try {
+      parse_scene_text(fill(text, {{"G", g}, {"TIME", time}}), "s.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("barnes_hut", "integrator: leapfrog"), "");
+  EXPECT_NE(error_of("none", "integrator: leapfrog").find("gravity.every"), std::string::npos);
+  EXPECT_NE(error_of("barnes_hut", "integrator: predictor_corrector").find("time.integrator"), std::string::npos);
+  EXPECT_NE(error_of("barnes_hut", "stepping: individual").find("time.integrator"), std::string::npos);
+}
