@@ -73,7 +73,7 @@ inline int coarsest_aligned(std::int64_t t) noexcept {
 }  // namespace
 
 template <int D>
-void TimeIntegrator<D>::save_step_start(State<D>& s, Rows rows) {
+void TimeIntegrator<D>::save_rows_start(State<D>& s, Rows rows) {
   const auto sl = slots(s);
   const std::size_t n = s.ps.n;
   for (std::size_t k = 0; k < sl.size(); ++k) {
@@ -151,13 +151,7 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
   std::fill(woken_.begin(), woken_.end(), 0);
 
   auto sl = slots(s);
-  y0_.resize(sl.size());
-  f0_.resize(sl.size());
-  for (std::size_t k = 0; k < sl.size(); ++k) {
-    y0_[k].resize(sl[k].len);
-    f0_[k].resize(sl[k].len);
-  }
-  save_step_start(s, Rows::all(n));
+  save_start(sl);
 
   int finest = 0;
   for (;;) {
@@ -242,7 +236,7 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
       woken_[i] = 0;
       finest = std::max(finest, static_cast<int>(bin_[i]));
     }
-    save_step_start(s, rows);
+    save_rows_start(s, rows);
   }
 
   finest_bin_ = std::max(finest_bin_, finest);
@@ -259,8 +253,8 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
 template StepReport TimeIntegrator<1>::step_individual(State<1>&, double);
 template StepReport TimeIntegrator<2>::step_individual(State<2>&, double);
 template StepReport TimeIntegrator<3>::step_individual(State<3>&, double);
-template void TimeIntegrator<1>::save_step_start(State<1>&, Rows);
-template void TimeIntegrator<2>::save_step_start(State<2>&, Rows);
-template void TimeIntegrator<3>::save_step_start(State<3>&, Rows);
+template void TimeIntegrator<1>::save_rows_start(State<1>&, Rows);
+template void TimeIntegrator<2>::save_rows_start(State<2>&, Rows);
+template void TimeIntegrator<3>::save_rows_start(State<3>&, Rows);
 
 }  // namespace isph

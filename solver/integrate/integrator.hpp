@@ -13,6 +13,9 @@
 // the rates of that evaluation start the next step, so they go into checkpoints with the
 // state (FieldGroups::rates_in_checkpoints): a resumed run continues bitwise. The EOS (p, cs)
 // is refreshed at Y1 without a neighbour pass.
+// Two forms of the leapfrog make one step() a block of smaller ones: time.stepping:
+// individual (integrate/individual_steps.cpp, power-of-two bins per particle) and
+// gravity.every > 1 (integrate/multirate_gravity.cpp, gravity kicks around the SPH steps).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -67,7 +70,7 @@ class TimeIntegrator {
   // time.stepping: individual (integrate/individual_steps.cpp): one block, from all particles
   // synchronised to all synchronised again.
   StepReport step_individual(State<D>& s, double t_limit);
-  void save_step_start(State<D>& s, Rows rows);
+  void save_rows_start(State<D>& s, Rows rows);  // save_start for the rows whose step begins
 
   Model<D>& model_;
   std::vector<std::vector<double>> y0_, f0_, ypred_;
