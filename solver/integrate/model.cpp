@@ -140,6 +140,8 @@ void Model<D>::take_step_limits(const State<D>& s, std::size_t i, StepChoice& c)
   c.take(courant_dt(tc.courant, ps.h[i], ps.vsig[i]), StepLimit::courant, li);
   c.take(force_dt(tc.force_factor, ps.h[i], ps.dv[i].norm()), StepLimit::force, li);
   if (groups_.damage) c.take(physics::damage_dt(tc.damage_step, ps.ddamage[i]), StepLimit::damage, li);
+  if (scene_.sph.density == DensityMethod::continuity)
+    c.take(expansion_dt(tc.courant, ps.rho[i], ps.drho[i]), StepLimit::expansion, li);
 }
 
 template <int D>

@@ -6,7 +6,7 @@
 
 namespace isph {
 
-enum class StepLimit { courant, force, damage, adaptive, output, end, maximum };
+enum class StepLimit { courant, force, damage, adaptive, output, end, maximum, expansion };
 
 inline const char* to_string(StepLimit l) {
   switch (l) {
@@ -17,6 +17,7 @@ inline const char* to_string(StepLimit l) {
     case StepLimit::output: return "output_time";
     case StepLimit::end: return "end_time";
     case StepLimit::maximum: return "dt_max";
+    case StepLimit::expansion: return "expansion";
   }
   return "?";
 }
@@ -39,6 +40,15 @@ struct StepChoice {
 // Courant: dt = C h / v_sig (Monaghan 1997, JCP 136, 298, eq. 2.17).
 inline double courant_dt(double courant, double h, double vsig) noexcept {
   return courant * h / vsig;
+}
+
+// Expansion (continuity density): dt = C rho / |drho/dt| = C / |div v|, so that the
+// integrated density changes by at most the fraction C in a step. The Courant limit does not
+// bound it where neighbours recede (ejecta, a free surface flying apart: v_sig is then the
+// sound speed alone, which expanded rock lowers, while |div v| h is the receding speed); a
+// step past 1 / |div v| drives the density through zero.
+inline double expansion_dt(double courant, double rho, double drho) noexcept {
+  return drho != 0.0 ? courant * rho / std::abs(drho) : std::numeric_limits<double>::infinity();
 }
 
 // Force: dt = f sqrt(h / |a|) (Monaghan 1992, eq. 10.2).
