@@ -14,6 +14,9 @@ matrix:
                                  ../../../results/water-bodies/proj05_w30_s20000/snapshots/snap_0000.h5]
   impact.velocity_vesc: [1.0, 1.5, 2.0, 3.0]
   impact.angle_deg: [0.0, 30.0, 45.0, 60.0]
+  # Gravity once per 8 SPH steps (README "Gravity on a long step"): the L&S sweep's job
+  # ran 2.3 times faster so, with the same largest remnant to 15 digits.
+  gravity.every: [8]
 exclude:   # a target and a projectile of the same water content
   - {bodies.target.shape.path: ../../../results/water-bodies/target_w10_s20000/snapshots/snap_0000.h5,
      bodies.projectile.shape.path: [../../../results/water-bodies/proj01_w30_s20000/snapshots/snap_0000.h5, ../../../results/water-bodies/proj05_w30_s20000/snapshots/snap_0000.h5]}
