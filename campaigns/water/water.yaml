@@ -1,7 +1,8 @@
 # The water campaign (issue 20): icy planetesimals of R_t = 100 km, basalt cores under ice
 # mantles of 10 % and 30 % of the mass, mass ratios 0.1 and 0.5, v / v_esc = 1, 1.5, 2, 3,
 # impact angles 0, 30, 45, 60 degrees: 64 jobs. Run campaigns/water/relax.sh first (it
-# relaxes the six bodies once, at 12.5 km spacing: 3 000 target particles). Cost and
+# relaxes the six bodies once, by default at 20 km spacing: 763 target particles, 1,061 in
+# the largest job, the paths below; `relax.sh 12500` makes the 12.5 km set). Cost and
 # results: README.md here. `campaign report` writes the water figures (report: water).
 campaign: water
 base: scenes/impact.yaml
