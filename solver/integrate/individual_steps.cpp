@@ -103,7 +103,7 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
   model_.select_all_rows();
   if (s.step == 0 || !s.derived_current) model_.derivatives(s);
   if (!model_.lists_complete()) model_.refresh_neighbours(s);  // the limiter reads every list
-  const double dt_min = tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
+  const double dt_min = dt_floor();
 
   // The block and the bins at its start.
   dt_.assign(n, 0.0);
@@ -121,15 +121,9 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
   // that limit the run nothing); the block is the largest 2^k of it within the longest step.
   int depth = 0;
   while (depth < tc.bins && std::ldexp(rep.choice.dt, depth + 1) <= largest) ++depth;
-  double block = std::ldexp(rep.choice.dt, depth);
-  const double t0 = s.t, remaining = t_limit - t0;
+  const double t0 = s.t;
   bool lands = false;
-  if (block >= remaining * (1.0 - 1e-12)) {
-    block = remaining;
-    lands = true;
-  } else if (block > 0.5 * remaining) {
-    block = 0.5 * remaining;
-  }
+  const double block = fit_to_limit(std::ldexp(rep.choice.dt, depth), t_limit - t0, lands);
   const double tick = std::ldexp(block, -kMaxBin);
 
   bin_.resize(n);
@@ -182,7 +176,7 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
     const bool everyone = active_.size() == n;
     if (everyone) model_.select_all_rows();
     else model_.select_rows(active_, n);
-    const Rows rows = everyone ? Rows::all(n) : Rows{active_.data(), static_cast<std::int64_t>(active_.size())};
+    const Rows rows = model_.neighbours().rows(n);  // the selection just made
     model_.derivatives(s);
     sl = slots(s);
     for (std::size_t k = 1; k < sl.size(); ++k) {

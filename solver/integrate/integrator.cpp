@@ -176,6 +176,12 @@ void TimeIntegrator<D>::correct(const std::vector<Slot>& sl, double dt, bool lea
 }
 
 template <int D>
+double TimeIntegrator<D>::dt_floor() const {
+  const auto& tc = model_.scene().time;
+  return tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
+}
+
+template <int D>
 void TimeIntegrator<D>::step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const {
   std::ostringstream msg;
   msg << "time step " << dt << " s fell below the floor " << dt_min << " s at step " << s.step << ", t = " << s.t
@@ -211,16 +217,9 @@ StepReport TimeIntegrator<D>::step(State<D>& s, double t_limit) {
   const double t0 = s.t;
   double dt = rep.choice.dt;
   for (int attempt = 0;; ++attempt) {
-    // Land exactly on t_limit; avoid a sliver of a step just before it.
-    const double remaining = t_limit - t0;
     bool lands = false;
-    if (dt >= remaining * (1.0 - 1e-12)) {
-      dt = remaining;
-      lands = true;
-    } else if (dt > 0.5 * remaining) {
-      dt = 0.5 * remaining;
-    }
-    const double dt_min = tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
+    dt = fit_to_limit(dt, t_limit - t0, lands);
+    const double dt_min = dt_floor();
     if (!(dt >= dt_min) && !lands) step_floor_error(s, dt, dt_min, rep.choice);
     predict(sl, dt, leapfrog);
     s.t = lands ? t_limit : t0 + dt;

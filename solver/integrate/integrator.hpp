@@ -58,6 +58,7 @@ class TimeIntegrator {
   };
   std::vector<Slot> slots(State<D>& s) const;
   double error_estimate(State<D>& s, double dt) const;
+  double dt_floor() const;  // time.dt_min, or 1e-12 of the end time
   [[noreturn]] void step_floor_error(const State<D>& s, double dt, double dt_min, const StepChoice& c) const;
   // The step's start (y0, f0 from the slots), the predictor and the corrector (leapfrog: the
   // drift with dt/2 a0, and the kick that leaves the positions as drifted).

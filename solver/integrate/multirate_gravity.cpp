@@ -60,7 +60,7 @@ StepReport TimeIntegrator<D>::step_multirate(State<D>& s, double t_limit) {
     model_.fast_derivatives(s);
     model_.slow_derivatives(s);
   }
-  const double dt_min = tc.dt_min > 0.0 ? tc.dt_min : 1e-12 * tc.end;
+  const double dt_min = dt_floor();
 
   // The long step.
   rep.choice = model_.time_step(s);  // the SPH forces' limits: dv holds them alone
@@ -84,28 +84,15 @@ StepReport TimeIntegrator<D>::step_multirate(State<D>& s, double t_limit) {
     const double speed = (ps.v[i] - v_cm).norm();
     if (speed > 0.0) pull = std::min(pull, kMove * ps.h[i] / speed);
   }
-  big = std::min(big, pull);
-  const double t0 = s.t, remaining = t_limit - t0;
+  const double t0 = s.t;
   bool lands = false;
-  if (big >= remaining * (1.0 - 1e-12)) {
-    big = remaining;
-    lands = true;
-  } else if (big > 0.5 * remaining) {
-    big = 0.5 * remaining;
-  }
+  big = fit_to_limit(std::min(big, pull), t_limit - t0, lands);
   const double t_end = lands ? t_limit : t0 + big;
 
   gravity_kick(ps, 0.5 * big);
   for (bool last = false; !last;) {  // leapfrog steps with the SPH forces, landing on t_end
     StepChoice c = model_.time_step(s);
-    double dt = c.dt;
-    const double left = t_end - s.t;
-    if (dt >= left * (1.0 - 1e-12)) {
-      dt = left;
-      last = true;
-    } else if (dt > 0.5 * left) {
-      dt = 0.5 * left;
-    }
+    const double dt = fit_to_limit(c.dt, t_end - s.t, last);
     if (!(dt >= dt_min) && !last) step_floor_error(s, dt, dt_min, c);
     auto sl = slots(s);
     save_start(sl);

@@ -37,6 +37,15 @@ struct StepChoice {
   }
 };
 
+// A step cut to land exactly on a limit `remaining` ahead (an output time, the end of a
+// block) without leaving a sliver before it: the whole remainder once dt reaches it (lands),
+// half of it when dt would leave less than half.
+inline double fit_to_limit(double dt, double remaining, bool& lands) noexcept {
+  lands = dt >= remaining * (1.0 - 1e-12);
+  if (lands) return remaining;
+  return dt > 0.5 * remaining ? 0.5 * remaining : dt;
+}
+
 // Courant: dt = C h / v_sig (Monaghan 1997, JCP 136, 298, eq. 2.17).
 inline double courant_dt(double courant, double h, double vsig) noexcept {
   return courant * h / vsig;

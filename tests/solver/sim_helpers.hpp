@@ -1,6 +1,8 @@
 #pragma once
 // Running scenes in-process for tests: the real solver, no re-implementation.
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -19,6 +21,26 @@ State<D> run_to_end(Model<D>& model, long max_steps = -1) {
   const double end = model.scene().time.end;
   while (s.t < end && (max_steps < 0 || s.step < max_steps)) integ.step(s, end);
   model.equation_of_state(s);
+  return s;
+}
+
+// Evrard (1988, MNRAS 235, 911) on a scene's uniform sphere of R = 1 (G = 1, M = 1 spread
+// over its particles): rho = 1/(2 pi r), u = 0.05, at rest. The lattice's uniform sphere is
+// stretched radially, r -> r^(3/2), which turns a uniform mass distribution into one with
+// M(r) = r^2.
+inline State<3> evrard_state(const Model<3>& model) {
+  State<3> s = make_initial_state<3>(model.scene(), model.field_groups());
+  const double m = 1.0 / double(s.ps.n);
+  for (std::size_t i = 0; i < s.ps.n; ++i) {
+    const double r = s.ps.x[i].norm();
+    s.ps.x[i] *= std::sqrt(r);
+    const double rn = std::max(r * std::sqrt(r), 0.02);
+    s.ps.m[i] = m;
+    s.ps.rho[i] = 1.0 / (2.0 * std::numbers::pi * rn);
+    s.ps.h[i] = 1.2 * std::cbrt(m / s.ps.rho[i]);
+    s.ps.u[i] = 0.05;
+    s.ps.v[i].setZero();
+  }
   return s;
 }
 

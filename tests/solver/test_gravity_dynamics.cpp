@@ -121,32 +121,13 @@ bodies:
      state: {density: 1.0, specific_energy: 0.05}}
 )";
 
-// Evrard (1988, MNRAS 235, 911): M = R = G = 1, rho = 1/(2 pi r), u = 0.05, at rest. The
-// lattice's uniform sphere is stretched radially, r -> r^(3/2), which turns a uniform mass
-// distribution into one with M(r) = r^2.
-State<3> evrard_state(const Model<3>& model) {
-  State<3> s = make_initial_state<3>(model.scene(), model.field_groups());
-  const double m = 1.0 / double(s.ps.n);
-  for (std::size_t i = 0; i < s.ps.n; ++i) {
-    const double r = s.ps.x[i].norm();
-    s.ps.x[i] *= std::sqrt(r);
-    const double rn = std::max(r * std::sqrt(r), 0.02);
-    s.ps.m[i] = m;
-    s.ps.rho[i] = 1.0 / (2.0 * kPi * rn);
-    s.ps.h[i] = 1.2 * std::cbrt(m / s.ps.rho[i]);
-    s.ps.u[i] = 0.05;
-    s.ps.v[i].setZero();
-  }
-  return s;
-}
-
 }  // namespace
 
 TEST(GravityEvrard, CollapseConservesEnergy) {
   const Scene sc = parse_scene_text(
       isph::testing::fill(kEvrard, {{"METHOD", "barnes_hut"}, {"END", "0.8"}, {"SPACING", "0.14"}}), "evrard.yaml");
   Model<3> model(sc);
-  State<3> s = evrard_state(model);
+  State<3> s = isph::testing::evrard_state(model);
   model.derivatives(s);
   const Totals t0 = compute_totals(s.ps);
   std::printf("Evrard N = %zu: W(0) = %.5f (continuum -2/3), E(0) = %.5f (continuum -0.61667)\n", s.ps.n, t0.e_pot,
@@ -175,7 +156,7 @@ TEST(GravityEvrard, StepsBitwiseSameForOneAndTwoThreads) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Model<3> model(sc);
-    State<3> s = evrard_state(model);
+    State<3> s = isph::testing::evrard_state(model);
     TimeIntegrator<3> integ(model);
     for (int k = 0; k < 8; ++k) integ.step(s, sc.time.end);
     out.push_back(std::move(s));

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <numbers>
 
 #include "analysis/conservation.hpp"
 #include "core/error.hpp"
@@ -37,33 +36,17 @@ struct Collapse {
   long gravity_calls = 0, steps = 0, substeps = 0;
 };
 
-// Evrard (1988): M = R = G = 1, rho = 1/(2 pi r), u = 0.05, at rest (as test_gravity_dynamics).
-State<3> evrard_state(const Model<3>& model) {
-  State<3> s = make_initial_state<3>(model.scene(), model.field_groups());
-  const double m = 1.0 / double(s.ps.n);
-  for (std::size_t i = 0; i < s.ps.n; ++i) {
-    const double r = s.ps.x[i].norm();
-    s.ps.x[i] *= std::sqrt(r);
-    const double rn = std::max(r * std::sqrt(r), 0.02);
-    s.ps.m[i] = m;
-    s.ps.rho[i] = 1.0 / (2.0 * std::numbers::pi * rn);
-    s.ps.h[i] = 1.2 * std::cbrt(m / s.ps.rho[i]);
-    s.ps.u[i] = 0.05;
-  }
-  return s;
-}
-
 Collapse collapse(int every) {
   const Scene sc = parse_scene_text(fill(kEvrard, {{"EVERY", std::to_string(every)}}), "evrard.yaml");
   Collapse c;
   {  // the energies at the start: a first evaluation of the same state
     Model<3> m0(sc);
-    State<3> s0 = evrard_state(m0);
+    State<3> s0 = isph::testing::evrard_state(m0);
     m0.derivatives(s0);
     c.t0 = compute_totals(s0.ps);
   }
   Model<3> model(sc);
-  State<3> s = evrard_state(model);
+  State<3> s = isph::testing::evrard_state(model);
   TimeIntegrator<3> integ(model);
   while (s.t < sc.time.end) integ.step(s, sc.time.end);
   c.t1 = compute_totals(s.ps);
