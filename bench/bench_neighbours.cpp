@@ -2,13 +2,19 @@
 // support 2h: about 4/3 pi 2.4^3 = 58 neighbours inside the body).
 // Arguments: N (approximate), OpenMP threads, input order (0 lattice order, 1 Morton-sorted),
 // and for the search, periodic box (0 open, 1 periodic on all axes).
+// BM_FindNeighboursSnapshot (threads): the search on the x and h of a snapshot named by the
+// environment variable ISPH_BENCH_SNAPSHOT (skipped without it), in Morton order as the
+// solver keeps them; e.g. a late snapshot of a water job, whose debris has h up to 20 times
+// the bodies': the case where a node's largest h decides what its neighbours test.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
+#include "io/hdf5.hpp"
 #include "tree/morton.hpp"
 #include "tree/neighbours.hpp"
 #include "tree/octree.hpp"
@@ -75,8 +81,42 @@ void BM_FindNeighbours(benchmark::State& st) {
   st.counters["MB"] = static_cast<double>(nl.bytes()) / 1e6;
 }
 
+void BM_FindNeighboursSnapshot(benchmark::State& st) {
+  const char* path = std::getenv("ISPH_BENCH_SNAPSHOT");
+  if (!path) {
+    st.SkipWithError("ISPH_BENCH_SNAPSHOT names no snapshot");
+    return;
+  }
+  Lattice L;
+  {
+    const auto f = h5::File::open_read(path);
+    const auto xs = f.read_dataset<double>("x");
+    L.h = f.read_dataset<double>("h");
+    for (std::size_t i = 0; i < L.h.size(); ++i) L.x.emplace_back(xs[3 * i], xs[3 * i + 1], xs[3 * i + 2]);
+    const auto perm = morton_order<3>(L.x);
+    Lattice S;
+    for (auto p : perm) {
+      S.x.push_back(L.x[p]);
+      S.h.push_back(L.h[p]);
+    }
+    L = std::move(S);
+  }
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  Octree<3> tree;
+  tree.build(L.x, L.h, 16);
+  NeighbourList nl;
+  const auto per = Periodicity<3>::open();
+  for (auto _ : st) {
+    find_neighbours<3>(tree, L.x, L.h, 2.0, per, nl);
+    benchmark::DoNotOptimize(nl.index);
+  }
+  st.counters["N"] = static_cast<double>(L.x.size());
+  st.counters["mean_nb"] = static_cast<double>(nl.own.used) / static_cast<double>(L.x.size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_FindNeighboursSnapshot)->Arg(1)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TreeBuild)
     ->ArgsProduct({{10000, 100000}, {1, 2}, {0, 1}})
     ->ArgNames({"N", "threads", "sorted"})

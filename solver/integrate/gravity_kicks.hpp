@@ -11,8 +11,9 @@
 
 namespace isph {
 
-// The largest move relative to the centre of mass, in h, within one long step.
-inline constexpr double kGravityMove = 0.25;
+// The long step as a fraction of the shortest local free-fall time 1/sqrt(G rho) (see
+// gravity_step_limit).
+inline constexpr double kGravityFreeFall = 0.1;
 
 // v += w a_grav for every particle that moves.
 template <int D>
@@ -24,27 +25,27 @@ void gravity_kick(ParticleSet<D>& ps, double w) {
     if (!fixed || !ps.fixed[i]) ps.v[i] += w * ps.a_grav[i];
 }
 
-// Gravity's bounds on the long step: its force criterion, f sqrt(h / |a_grav|), and that no
-// particle moves more than kGravityMove of its h relative to the centre of mass within it
-// (the softened field of the neighbours changes on that scale: in a collapse, a bounce or
-// the impact itself the long step falls back to the short one).
+// Gravity's bounds on the long step: its force criterion, f sqrt(h / |a_grav|), and a
+// fraction kGravityFreeFall of the shortest free-fall time 1/sqrt(G rho_i). The splitting's
+// error is that of a leapfrog step T for gravity alone: of order (T omega)^2, where omega is
+// the fastest rate gravity drives, the Jeans rate sqrt(4 pi G rho) of the densest matter
+// (Tuckerman, Berne & Martyna 1992 for the splitting's stability, T omega < 2). In a
+// collapse or a bounce the density rises and the long step falls back towards the short one.
+// How fast the mass moves does not enter: a body that moves as a whole (a hit-and-run
+// runner, an ejecta plume) drags its own field along, and the field of the others changes
+// on their distance, not on h. (Until 2026-12-25 the bound was that no particle move more
+// than h/4 relative to the centre of mass, which held a runner leaving at 2 v_esc to three
+// short steps a tree walk: bench/scaling/README.md has the comparison.)
 template <int D>
-double gravity_step_limit(const ParticleSet<D>& ps, double force_factor) {
+double gravity_step_limit(const ParticleSet<D>& ps, double force_factor, double G) {
   const std::int64_t n = static_cast<std::int64_t>(ps.n);
-  Vec<D> p_tot = Vec<D>::Zero();
-  double m_tot = 0.0;
-  for (std::int64_t i = 0; i < n; ++i) {
-    p_tot += ps.m[i] * ps.v[i];
-    m_tot += ps.m[i];
-  }
-  const Vec<D> v_cm = m_tot > 0.0 ? Vec<D>(p_tot / m_tot) : Vec<D>(Vec<D>::Zero());
-  double pull = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : pull)
+  double pull = std::numeric_limits<double>::infinity(), rho_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : pull) reduction(max : rho_max)
   for (std::int64_t i = 0; i < n; ++i) {
     pull = std::min(pull, force_dt(force_factor, ps.h[i], ps.a_grav[i].norm()));
-    const double speed = (ps.v[i] - v_cm).norm();
-    if (speed > 0.0) pull = std::min(pull, kGravityMove * ps.h[i] / speed);
+    rho_max = std::max(rho_max, ps.rho[i]);
   }
+  if (G > 0.0 && rho_max > 0.0) pull = std::min(pull, kGravityFreeFall / std::sqrt(G * rho_max));
   return pull;
 }
 

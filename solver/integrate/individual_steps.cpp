@@ -134,14 +134,19 @@ StepReport TimeIntegrator<D>::step_individual(State<D>& s, double t_limit) {
   for (std::int64_t i = 0; i < ni; ++i) largest = std::max(largest, dt_[i]);
   // The smallest step sets the finest bin exactly (power-of-two rounding costs the particles
   // that limit the run nothing); the block is the largest 2^k of it within the longest step.
+  // With gravity on the block it is the largest 2^k within K of the shortest steps and
+  // gravity's limits instead, longer than the longest step if need be (the coarsest bin then
+  // steps more than once in it): a body whose particles share one step (at rest, settling)
+  // walks the tree once per K steps, not at each.
   int depth = 0;
-  // With gravity on the block, at most K of the shortest steps and within gravity's limits.
-  const double cap = slow ? std::min(model_.scene().gravity.every * rep.choice.dt, gravity_step_limit(ps, tc.force_factor))
-                          : std::numeric_limits<double>::infinity();
-  while (depth < tc.bins && std::ldexp(rep.choice.dt, depth + 1) <= std::min(largest, cap)) ++depth;
+  const double reach =
+      slow ? std::min(model_.scene().gravity.every * rep.choice.dt,
+                      gravity_step_limit(ps, tc.force_factor, model_.scene().gravity.G))
+           : largest;
+  while (depth < tc.bins && std::ldexp(rep.choice.dt, depth + 1) <= reach) ++depth;
   const double t0 = s.t;
   bool lands = false;
-  const double block = fit_to_limit(std::min(std::ldexp(rep.choice.dt, depth), cap), t_limit - t0, lands);
+  const double block = fit_to_limit(std::min(std::ldexp(rep.choice.dt, depth), reach), t_limit - t0, lands);
   const double tick = std::ldexp(block, -kMaxBin);
 
   bin_.resize(n);

@@ -52,7 +52,7 @@ StepReport TimeIntegrator<D>::step_multirate(State<D>& s, double t_limit) {
   if (s.step == 0 && tc.dt_initial > 0.0) rep.choice.take(tc.dt_initial, StepLimit::maximum, -1);
   double big = model_.scene().gravity.every * rep.choice.dt;
   // Gravity's own limits (integrate/gravity_kicks.hpp).
-  const double pull = gravity_step_limit(ps, tc.force_factor);
+  const double pull = gravity_step_limit(ps, tc.force_factor, model_.scene().gravity.G);
   const double t0 = s.t;
   bool lands = false;
   big = fit_to_limit(std::min(big, pull), t_limit - t0, lands);

@@ -10,6 +10,7 @@
 
 #include "analysis/conservation.hpp"
 #include "core/error.hpp"
+#include "integrate/gravity_kicks.hpp"
 #include "sim_helpers.hpp"
 
 using namespace isph;
@@ -65,8 +66,10 @@ TEST(MultirateGravity, EvrardCollapseWithGravityEveryFourSteps) {
   // the hardest case for a long gravity step: the kinetic energy at t = 0.8 and the energy
   // error stay near those of gravity at every step, for a quarter of the tree walks.
   // Measured (2,187 particles): every 1: 115 steps, 116 gravity evaluations, E_kin 0.26942,
-  // energy error 2.2e-5; every 4: 29 long steps of 138 inner ones, 30 evaluations, E_kin
-  // 0.26995 (+0.2 %), energy error 6.0e-4. Bounds: 0.5 %, 1e-3, 0.35 of the evaluations.
+  // energy error 2.2e-5; every 4: 32 long steps of 137 inner ones, 33 evaluations, E_kin
+  // 0.26989 (+0.2 %), energy error 4.3e-4 (with the bound of h/4 moved relative to the centre
+  // of mass that the free-fall bound replaced: 29 long steps, 6.0e-4). Bounds: 0.5 %, 1e-3,
+  // 0.35 of the evaluations.
   const Collapse a = collapse(1), b = collapse(4);
   const double ea = std::abs(a.t1.e_total() - a.t0.e_total()) / std::abs(a.t0.e_total());
   const double eb = std::abs(b.t1.e_total() - b.t0.e_total()) / std::abs(b.t0.e_total());
@@ -77,6 +80,38 @@ TEST(MultirateGravity, EvrardCollapseWithGravityEveryFourSteps) {
   EXPECT_NEAR(b.t1.e_kin, a.t1.e_kin, 0.005 * a.t1.e_kin);
   EXPECT_LT(eb, 1e-3);
   EXPECT_LT(static_cast<double>(b.gravity_calls), 0.35 * static_cast<double>(a.gravity_calls));
+}
+
+TEST(MultirateGravity, TheLongStepBoundIsGalileanAndAFractionOfTheFreeFallTime) {
+  // gravity_step_limit on a hand-made set: a_grav and rho given, G = 2. The bound is the
+  // smaller of the force criterion f sqrt(h / |a|) and kGravityFreeFall / sqrt(G rho_max),
+  // and it is the same for the set at rest and moving as a whole at any speed (the former
+  // bound, h/4 moved relative to the centre of mass, made a hit-and-run runner leaving at
+  // 2 v_esc walk the tree every few steps).
+  FieldGroups g;
+  g.gravity = true;
+  ParticleSet<3> ps;
+  ps.allocate(3, g);
+  for (int i = 0; i < 3; ++i) {
+    ps.x[i] = Vec<3>(i, 0.0, 0.0);
+    ps.v[i] = Vec<3>::Zero();
+    ps.m[i] = 1.0;
+    ps.h[i] = 0.5;
+    ps.rho[i] = 1.0 + i;  // rho_max = 3
+    ps.a_grav[i] = Vec<3>(0.0, 1e-6, 0.0);
+  }
+  const double G = 2.0, f = 0.25;
+  const double free_fall = kGravityFreeFall / std::sqrt(G * 3.0);
+  EXPECT_DOUBLE_EQ(gravity_step_limit(ps, f, G), free_fall);  // force criterion 177: not binding
+  ps.a_grav[1] = Vec<3>(30.0, 0.0, 40.0);                         // |a| = 50: f sqrt(0.01) = 0.025
+  const double force = f * std::sqrt(0.5 / 50.0);
+  ASSERT_LT(force, free_fall);
+  EXPECT_DOUBLE_EQ(gravity_step_limit(ps, f, G), force);
+  const double at_rest = gravity_step_limit(ps, f, G);
+  for (int i = 0; i < 3; ++i) ps.v[i] = Vec<3>(1e4, -2e3, 7.0);  // the whole set in motion
+  ps.v[2] += Vec<3>(0.0, 0.0, 1e3);                                // and one particle fast in it
+  EXPECT_EQ(gravity_step_limit(ps, f, G), at_rest);
+  EXPECT_EQ(gravity_step_limit(ps, f, 0.0), force);  // no G: the force criterion alone
 }
 
 TEST(MultirateGravity, RefusedWhereItCannotWork) {
@@ -110,7 +145,8 @@ TEST(MultirateGravity, EvrardCollapseWithGravityOnTheBlockOfIndividualSteps) {
   // The same collapse with individual steps: gravity once per block (at most 4 of its
   // shortest steps) against gravity at every sub-step. Measured (2,187 particles): every 1:
   // 15 blocks, 196 sub-steps, 197 gravity evaluations, E_kin 0.26910, energy error 1.29e-3;
-  // every 4: 31 blocks, 186 sub-steps, 32 evaluations, E_kin 0.26913, energy error 1.15e-3.
+  // every 4: 43 blocks, 179 sub-steps, 44 evaluations, E_kin 0.26897, energy error 8.2e-4
+  // (with the former bound of h/4 moved relative to the centre of mass: 31 blocks, 1.15e-3).
   // The individual scheme's own energy error (not symplectic across bins) is the reference
   // here: the block's gravity may not make it worse by more than a fifth.
   const Collapse a = collapse(1, "individual"), b = collapse(4, "individual");
