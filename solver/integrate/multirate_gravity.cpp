@@ -11,10 +11,9 @@
 // ahead of it (without that the Evrard-like collapse of a gas ball lost 12 % of its energy
 // at the bounce).
 // T is K times the first inner step (its Courant, force and damage limits), at most the force
-// limit of gravity alone, f sqrt(h / |a_grav|), and at most the time in which a particle moves
-// h/4 relative to the centre of mass (integrate/gravity_kicks.hpp) (so it shrinks back to the short step where the mass
-// moves fast: a collapse, a bounce, the impact itself), and lands on the output times as a
-// global step does; the inner steps choose their own lengths and land exactly on T's end. One call is one
+// limit of gravity alone, f sqrt(h / |a_grav|), and at most a tenth of the shortest free-fall
+// time 1/sqrt(G rho) (integrate/gravity_kicks.hpp: so it shrinks where the matter is
+// compressed, in a collapse or a bounce), and lands on the output times as a global step does; the inner steps choose their own lengths and land exactly on T's end. One call is one
 // long step, so snapshots, checkpoints and diagnostics fall between long steps, where a_grav
 // and phi belong to the positions; the checkpoint holds them (the leapfrog's derived fields),
 // so a resumed run continues bitwise. `steps` counts long steps; result.json `substeps` the

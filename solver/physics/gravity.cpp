@@ -18,14 +18,71 @@ namespace {
 // walk less but, judged by their worst-placed particle, open more nodes (bench_gravity).
 constexpr std::uint32_t kBucket = 32;
 
-// One thread's interaction lists, kept across calls.
+// One thread's interaction lists, kept across calls: the nodes of a bucket's walk, and their
+// data gathered into arrays (structure of arrays) for the loops the compiler vectorises.
 struct WalkLists {
-  std::vector<std::int32_t> cells, leaves;
+  std::vector<std::int32_t> cells, leaves, newton;
+  // The accepted cells: centre of mass, mass and the quadrupole's six components.
+  std::vector<double> cx, cy, cz, cm, q00, q01, q02, q11, q12, q22;
+  // The particles of the opened leaves: first those whose every pair with the bucket is
+  // unsoftened, then the others ("near", from n_far on), with their h and tree position.
+  std::vector<double> px, py, pz, pm, near_h;
+  std::vector<std::uint32_t> near_k, sel;
+  std::size_t n_far = 0;
 };
 
 WalkLists& walk_lists() {
   static thread_local WalkLists wl;
   return wl;
+}
+
+// The accepted cells' moments into the arrays of wl (3-D).
+template <int D>
+void gather_cells(const std::vector<NodeMoments<D>>& mom, WalkLists& wl) {
+  const std::size_t n = wl.cells.size();
+  for (auto* v : {&wl.cx, &wl.cy, &wl.cz, &wl.cm, &wl.q00, &wl.q01, &wl.q02, &wl.q11, &wl.q12, &wl.q22}) v->resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const NodeMoments<D>& mo = mom[wl.cells[c]];
+    wl.cx[c] = mo.com[0];
+    wl.cy[c] = mo.com[1];
+    wl.cz[c] = mo.com[2];
+    wl.cm[c] = mo.mass;
+    wl.q00[c] = mo.quad(0, 0);
+    wl.q01[c] = mo.quad(0, 1);
+    wl.q02[c] = mo.quad(0, 2);
+    wl.q11[c] = mo.quad(1, 1);
+    wl.q12[c] = mo.quad(1, 2);
+    wl.q22[c] = mo.quad(2, 2);
+  }
+}
+
+// The particles of the opened leaves into the arrays of wl (3-D), in walk order: the
+// unsoftened leaves' (wl.newton), then the others' (wl.leaves) with their h and position k.
+template <int D>
+void gather_leaves(const std::vector<TreeNode<D>>& nodes, const Vec<D>* xs, const double* ms, const double* hs,
+                   WalkLists& wl) {
+  wl.px.clear();
+  wl.py.clear();
+  wl.pz.clear();
+  wl.pm.clear();
+  wl.near_h.clear();
+  wl.near_k.clear();
+  auto add = [&](std::uint32_t kk) {
+    wl.px.push_back(xs[kk][0]);
+    wl.py.push_back(xs[kk][1]);
+    wl.pz.push_back(xs[kk][2]);
+    wl.pm.push_back(ms[kk]);
+  };
+  for (const std::int32_t l : wl.newton)
+    for (std::uint32_t kk = nodes[l].begin; kk < nodes[l].end; ++kk) add(kk);
+  wl.n_far = wl.px.size();
+  for (const std::int32_t l : wl.leaves)
+    for (std::uint32_t kk = nodes[l].begin; kk < nodes[l].end; ++kk) {
+      add(kk);
+      wl.near_h.push_back(hs[kk]);
+      wl.near_k.push_back(kk);
+    }
+  wl.sel.resize(wl.near_k.size());
 }
 
 template <int D, class K>
@@ -120,6 +177,7 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
       // The interaction lists of the bucket, in depth-first order.
       wl.cells.clear();
       wl.leaves.clear();
+      wl.newton.clear();
       int top = 0;
       stack[top++] = 0;
       while (top > 0) {
@@ -136,32 +194,84 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
             wl.cells.push_back(m);
             continue;
           }
+          if (unsoftened && nd.leaf()) {  // near, but no pair within a kernel support
+            wl.newton.push_back(m);
+            continue;
+          }
         }
         if (nd.leaf()) wl.leaves.push_back(m);
         else
           for (int c = nd.n_children - 1; c >= 0; --c) stack[top++] = nd.first_child + c;
       }
 
+      gather_cells(mom, wl);
+      gather_leaves(nodes, xs, ms, hs, wl);
+      const std::size_t nc = wl.cells.size(), np = wl.px.size();
+      const double *cx = wl.cx.data(), *cy = wl.cy.data(), *cz = wl.cz.data(), *cm = wl.cm.data();
+      const double *q00 = wl.q00.data(), *q01 = wl.q01.data(), *q02 = wl.q02.data();
+      const double *q11 = wl.q11.data(), *q12 = wl.q12.data(), *q22 = wl.q22.data();
+      const double *px = wl.px.data(), *py = wl.py.data(), *pz = wl.pz.data(), *pm = wl.pm.data();
+
       for (std::uint32_t k = bucket.begin; k < bucket.end; ++k) {
         if (!rows.contains(index[k])) continue;
         const Vec<D> xi = xs[k];
         const double hi = hs[k];
-        Vec<D> acc = Vec<D>::Zero();
-        double pot = 0.0;
-        for (const std::int32_t c : wl.cells) {
-          const NodeMoments<D>& mo = mom[c];
-          multipole_gravity<D>(Vec<D>(xi - mo.com), mo.mass, mo.quad, acc, pot);
+        const double x0 = xi[0], x1 = xi[1], x2 = xi[2];
+        // The multipoles (multipole_gravity's formula, the lanes summing in their own order).
+        double a0 = 0.0, a1 = 0.0, a2 = 0.0, pc = 0.0;
+#pragma omp simd reduction(+ : a0, a1, a2, pc)
+        for (std::size_t c = 0; c < nc; ++c) {
+          const double d0 = x0 - cx[c], d1 = x1 - cy[c], d2 = x2 - cz[c];
+          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+          const double ir2 = 1.0 / r2, ir = std::sqrt(ir2);
+          const double ir3 = ir * ir2, ir5 = ir3 * ir2;
+          const double Qd0 = q00[c] * d0 + q01[c] * d1 + q02[c] * d2;
+          const double Qd1 = q01[c] * d0 + q11[c] * d1 + q12[c] * d2;
+          const double Qd2 = q02[c] * d0 + q12[c] * d1 + q22[c] * d2;
+          const double dQd = d0 * Qd0 + d1 * Qd1 + d2 * Qd2;
+          pc -= cm[c] * ir + 0.5 * dQd * ir5;
+          const double rad = cm[c] * ir3 + 2.5 * dQd * ir5 * ir2;
+          a0 += ir5 * Qd0 - rad * d0;
+          a1 += ir5 * Qd1 - rad * d1;
+          a2 += ir5 * Qd2 - rad * d2;
         }
-        for (const std::int32_t l : wl.leaves) {
-          const TreeNode<D>& nd = nodes[l];
-          for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
-            if (kk == k) continue;
-            const Vec<D> d = xi - xs[kk];
-            const SoftGravity g = pair_gravity<K>(d.norm(), hi, hs[kk]);
-            pot -= ms[kk] * g.pot;
-            acc -= (ms[kk] * g.f_r) * d;
-          }
+        // Every leaf particle by Newton's law (r = 0, the particle itself, adds nothing) ...
+        double b0 = 0.0, b1 = 0.0, b2 = 0.0, pn = 0.0;
+#pragma omp simd reduction(+ : b0, b1, b2, pn)
+        for (std::size_t j = 0; j < np; ++j) {
+          const double d0 = x0 - px[j], d1 = x1 - py[j], d2 = x2 - pz[j];
+          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+          // 1/r^2, or 0 for r = 0, in arithmetic alone (a select here stops the vectoriser).
+          const double w = static_cast<double>(r2 > 0.0);
+          const double ir2 = w / (r2 + (1.0 - w)), ir = std::sqrt(ir2);
+          const double mir = pm[j] * ir, f = mir * ir2;
+          pn -= mir;
+          b0 -= f * d0;
+          b1 -= f * d1;
+          b2 -= f * d2;
         }
+        // ... and the pairs within a kernel support (the near leaves' few: most of their
+        // particles lie beyond it) corrected to the softened law, pair_gravity - Newton.
+        std::size_t n_sel = 0;
+        for (std::size_t j = wl.n_far; j < np; ++j) {
+          const double d0 = x0 - px[j], d1 = x1 - py[j], d2 = x2 - pz[j];
+          const double reach = support * std::max(hi, wl.near_h[j - wl.n_far]);
+          wl.sel[n_sel] = static_cast<std::uint32_t>(j);
+          n_sel += (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach) & (wl.near_k[j - wl.n_far] != k);
+        }
+        Vec<D> soft = Vec<D>::Zero();
+        double ps = 0.0;
+        for (std::size_t t = 0; t < n_sel; ++t) {
+          const std::size_t j = wl.sel[t];
+          const Vec<D> d(x0 - px[j], x1 - py[j], x2 - pz[j]);
+          const double r = d.norm();
+          const SoftGravity g = pair_gravity<K>(r, hi, wl.near_h[j - wl.n_far]);
+          const SoftGravity nw = r > 0.0 ? detail::newtonian(r) : SoftGravity{};
+          ps -= pm[j] * (g.pot - nw.pot);
+          soft -= (pm[j] * (g.f_r - nw.f_r)) * d;
+        }
+        const Vec<D> acc = Vec<D>(a0 + b0, a1 + b1, a2 + b2) + soft;
+        const double pot = pc + pn + ps;
         a[index[k]] = G * acc;
         phi[index[k]] = G * pot;
       }
