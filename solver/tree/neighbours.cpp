@@ -38,12 +38,22 @@ class IndexBuffer {
   std::size_t size_ = 0, cap_ = 0;
 };
 
+// The boxes of a bucket's candidate blocks as arrays (centre and half-width per axis, the
+// largest h), and which of them a particle keeps: a particle tests them all in one tight
+// loop over the arrays, then visits the kept ones (rather than a branch on each node's box
+// between the pair loops).
+struct BlockBoxes {
+  std::vector<double> c[3], half[3], h_max;
+  std::vector<std::uint8_t> keep;
+};
+
 // One thread's buffers: a bucket's lists back to back, and whose they are. Kept across calls
 // (thread_local), so a search in a time-step loop reallocates nothing.
 struct ThreadLists {
   IndexBuffer idx;
   std::vector<std::uint32_t> who;
   std::vector<std::int32_t> cand;
+  BlockBoxes boxes;
 };
 
 // The placed search's buffers: one bucket's lists at a time (a few hundred kB).
@@ -89,12 +99,16 @@ class BucketSearch {
   // blocks); f(i, s0, cnt) for each, with its particle index, where its list starts in buf
   // and its length.
   template <class F>
-  void bucket_lists(const TreeNode<D>& bucket, std::vector<std::int32_t>& cand, IndexBuffer& buf, F&& f) const {
+  void bucket_lists(const TreeNode<D>& bucket, std::vector<std::int32_t>& cand, BlockBoxes& boxes, IndexBuffer& buf,
+                    F&& f) const {
     const std::size_t n_cand = blocks(bucket, cand);
+    if constexpr (!Periodic) gather_boxes(cand, boxes);
     for (std::uint32_t k = bucket.begin; k < bucket.end; ++k) {
       buf.reserve_more(n_cand);
       const std::size_t s0 = buf.size();
-      const std::size_t cnt = list(k, cand, buf.data() + s0);
+      std::size_t cnt;
+      if constexpr (Periodic) cnt = list(k, cand, buf.data() + s0);
+      else cnt = list_open(k, cand, boxes, buf.data() + s0);
       buf.set_size(s0 + cnt);
       f(index_[k], s0, cnt);
     }
@@ -124,6 +138,64 @@ class BucketSearch {
       }
     }
     return n_cand;
+  }
+
+  // The candidate blocks' boxes into the arrays of boxes.
+  void gather_boxes(const std::vector<std::int32_t>& cand, BlockBoxes& boxes) const {
+    const std::size_t nb = cand.size();
+    for (int a = 0; a < D; ++a) {
+      boxes.c[a].resize(nb);
+      boxes.half[a].resize(nb);
+    }
+    boxes.h_max.resize(nb);
+    boxes.keep.resize(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      const TreeNode<D>& nd = nodes_[cand[b]];
+      const Vec<D> c = nd.centre(), hf = nd.half();
+      for (int a = 0; a < D; ++a) {
+        boxes.c[a][b] = c[a];
+        boxes.half[a][b] = hf[a];
+      }
+      boxes.h_max[b] = nd.h_max;
+    }
+  }
+
+  // list() without periodic axes: the same blocks kept (box_distance2 against the reach, over
+  // the arrays) and the same pair test, so the same list.
+  std::size_t list_open(std::uint32_t k, const std::vector<std::int32_t>& cand, BlockBoxes& boxes,
+                        std::uint32_t* dst) const {
+    const Vec<D> xi = xs_[k];
+    const double hi = hs_[k];
+    const std::size_t nb = cand.size();
+    double xa[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < D; ++a) xa[a] = xi[a];
+    const double* c[3] = {boxes.c[0].data(), boxes.c[D > 1 ? 1 : 0].data(), boxes.c[D > 2 ? 2 : 0].data()};
+    const double* hf[3] = {boxes.half[0].data(), boxes.half[D > 1 ? 1 : 0].data(), boxes.half[D > 2 ? 2 : 0].data()};
+    const double* hm = boxes.h_max.data();
+    std::uint8_t* keep = boxes.keep.data();
+    const double s2 = s2_;
+    for (std::size_t b = 0; b < nb; ++b) {
+      double d2 = 0.0;
+      for (int a = 0; a < D; ++a) {
+        const double d = std::max(std::abs(xa[a] - c[a][b]) - hf[a][b], 0.0);
+        d2 += d * d;
+      }
+      const double reach = std::max(hi, hm[b]);
+      keep[b] = d2 < s2 * reach * reach;
+    }
+    std::size_t cnt = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (!keep[b]) continue;
+      const TreeNode<D>& nd = nodes_[cand[b]];
+      for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
+        const Vec<D> dx = xi - xs_[kk];
+        const double rj = std::max(hi, hs_[kk]);
+        dst[cnt] = index_[kk];
+        cnt += (dx.squaredNorm() < s2 * rj * rj) & (kk != k);
+      }
+    }
+    if (!std::is_sorted(dst, dst + cnt)) std::sort(dst, dst + cnt);
+    return cnt;
   }
 
   // The list of the particle at tree position k from the bucket's blocks into dst (room for
@@ -205,7 +277,7 @@ void search_placed(const Octree<D>& tree, double support, const Periodicity<D>& 
       const TreeNode<D>& bucket = bs.node(bs.bucket_node(bi));
       tl.idx.clear();
       tl.who.clear();
-      bs.bucket_lists(bucket, tl.cand, tl.idx, [&](std::uint32_t i, std::size_t s0, std::size_t cnt) {
+      bs.bucket_lists(bucket, tl.cand, tl.boxes, tl.idx, [&](std::uint32_t i, std::size_t s0, std::size_t cnt) {
         start[i] = s0;  // within the bucket, for now
         count[i] = static_cast<std::uint32_t>(cnt);
         tl.who.push_back(i);
@@ -242,7 +314,7 @@ void search_placed(const Octree<D>& tree, double support, const Periodicity<D>& 
     for (std::ptrdiff_t bi = 0; bi < n_buckets; ++bi) {
       // The same lists as the first time (the same blocks, the same test), into their ranges.
       tl.idx.clear();
-      bs.bucket_lists(bs.node(bs.bucket_node(bi)), tl.cand, tl.idx, [&](std::uint32_t i, std::size_t s0, std::size_t cnt) {
+      bs.bucket_lists(bs.node(bs.bucket_node(bi)), tl.cand, tl.boxes, tl.idx, [&](std::uint32_t i, std::size_t s0, std::size_t cnt) {
         if (cnt) std::memcpy(index + start[i], tl.idx.data() + s0, cnt * sizeof(std::uint32_t));
       });
     }
