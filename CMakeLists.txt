@@ -33,8 +33,12 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 # The math functions need not set errno (nothing here reads it after them): sqrt is then one
-# instruction, which the vectoriser can use (the gravity walk's pair loops, 1.25x).
-add_compile_options(-fno-math-errno)
+# instruction, which the vectoriser can use (the gravity walk's pair loops, 1.25x). And
+# floating-point operations do not trap (no run enables FP exceptions; NaNs are caught by
+# the guards): the vectoriser may then evaluate both sides of a select, which the pair
+# loops' max, min and r > 0 ? . : . need. Neither flag changes what an operation computes;
+# the loops it lets vectorise sum in their lanes' order (`omp simd`).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(ISPH_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -70,12 +70,16 @@ template <int D>
 void Model<D>::find_neighbours(State<D>& s) {
   const bool gravity = scene_.physics.gravity != GravityMethod::none;
   // The adaptive-softening correction sums over every particle's list (physics/gravity.hpp):
-  // with gravity the lists are filtered for all rows, whichever rows the passes compute.
+  // an evaluation with gravity filters the lists for all rows, whichever rows the passes
+  // compute. Without it (fast_derivatives: gravity on the long step or the block) the rows'
+  // lists are enough: the evaluation that gravity then follows, at the block's end, has
+  // every row active.
   const bool rows_only = !nl_.all_rows;
-  if (gravity && rows_only) nl_.all_rows = true;
-  finder_.update(tree_, s.ps.x, s.ps.h, gravity && !fast_only_, nl_);
+  const bool with_gravity = gravity && !fast_only_;
+  if (with_gravity && rows_only) nl_.all_rows = true;
+  finder_.update(tree_, s.ps.x, s.ps.h, with_gravity, nl_);
   lists_complete_ = nl_.all_rows;
-  if (gravity && rows_only) nl_.all_rows = false;
+  if (with_gravity && rows_only) nl_.all_rows = false;
 }
 
 template <int D>

@@ -31,12 +31,17 @@ namespace isph::physics {
 
 // The hydro pair loop (sigma = -p I) written for the compiler's vector units: plain scalars
 // over the arrays, no Eigen temporaries, the neighbour loop an `omp simd` reduction (check
-// with ISPH_VECTORIZE_REPORT). The same equations as the solid loop below with S = 0; the
-// lanes sum the neighbours in another order, so results differ from a scalar loop at
-// round-off only, and are the same for any thread count (each particle's sums are its own).
+// with ISPH_VECTORIZE_REPORT, on the line of the `for`: the pragma's own line reports the
+// reduction's set-up, which vectorises either way). The same equations as the solid loop
+// below with S = 0; the lanes sum the neighbours in another order, so results differ from a
+// scalar loop at round-off only, and are the same for any thread count (each particle's sums
+// are its own). Until 2026-12-25 the portable build left this loop scalar: std::rint in the
+// minimum image (SSE2 has no vector rint; nearest_integer now) and its selects, which GCC
+// does not if-convert under -ftrapping-math (CMakeLists.txt now says -fno-trapping-math).
 // Measured on the 3-D Sod tube (32,768 particles, 119 neighbours, one thread): the force
-// pass 13.9 s scalar, 13.2 s here in the portable build (SSE2, two lanes), 11.2 s with
-// -march=native (AVX-512). The solid loop written the same way vectorised (eight lanes) but
+// pass 13.9 s with Eigen vectors, 13.2 s in this form while it stayed scalar, 8.4 s
+// vectorised (SSE2, two lanes); 11.2 s with -march=native (AVX-512, where rint had a vector
+// form) before that. The solid loop written the same way vectorised (eight lanes) but
 // ran no faster than this Eigen one (6.3 s against 6.0 s on 115,712 particles, 13 steps):
 // its 20 gathered loads a pair, not the arithmetic, bound it; it was not kept.
 // Sw: balsara scales each pair's viscosity by the mean of the two Balsara factors
@@ -91,17 +96,17 @@ void hydro_force_pass(ParticleSet<D>& ps, const NeighbourList& nl, const ForcePa
       const std::uint32_t j = idx[k];
       // Components as named scalars (a local array's initialisation stops the vectoriser).
       double dx0 = xi[0] - x[D * j], dx1 = 0.0, dx2 = 0.0;
-      dx0 -= L[0] * std::rint(dx0 * iL[0]);  // minimum image (identity on open axes)
+      dx0 -= L[0] * nearest_integer(dx0 * iL[0]);  // minimum image (identity on open axes)
       const double dv0 = vi[0] - v[D * j];
       double dv1 = 0.0, dv2 = 0.0;
       if constexpr (D >= 2) {
         dx1 = xi[1] - x[D * j + 1];
-        dx1 -= L[1] * std::rint(dx1 * iL[1]);
+        dx1 -= L[1] * nearest_integer(dx1 * iL[1]);
         dv1 = vi[1] - v[D * j + 1];
       }
       if constexpr (D >= 3) {
         dx2 = xi[2] - x[D * j + 2];
-        dx2 -= L[2] * std::rint(dx2 * iL[2]);
+        dx2 -= L[2] * nearest_integer(dx2 * iL[2]);
         dv2 = vi[2] - v[D * j + 2];
       }
       const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;

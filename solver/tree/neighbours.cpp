@@ -44,7 +44,7 @@ class IndexBuffer {
 // between the pair loops).
 struct BlockBoxes {
   std::vector<double> c[3], half[3], h_max;
-  std::vector<std::uint8_t> keep;
+  std::vector<double> keep;  // > 0: kept (reach^2 - distance^2)
 };
 
 // One thread's buffers: a bucket's lists back to back, and whose they are. Kept across calls
@@ -172,20 +172,21 @@ class BucketSearch {
     const double* c[3] = {boxes.c[0].data(), boxes.c[D > 1 ? 1 : 0].data(), boxes.c[D > 2 ? 2 : 0].data()};
     const double* hf[3] = {boxes.half[0].data(), boxes.half[D > 1 ? 1 : 0].data(), boxes.half[D > 2 ? 2 : 0].data()};
     const double* hm = boxes.h_max.data();
-    std::uint8_t* keep = boxes.keep.data();
+    double* keep = boxes.keep.data();
     const double s2 = s2_;
+    const double *c0 = c[0], *c1 = c[1], *c2 = c[2], *f0 = hf[0], *f1 = hf[1], *f2 = hf[2];
+    const double x0 = xa[0], x1 = xa[1], x2 = xa[2];
+#pragma omp simd
     for (std::size_t b = 0; b < nb; ++b) {
-      double d2 = 0.0;
-      for (int a = 0; a < D; ++a) {
-        const double d = std::max(std::abs(xa[a] - c[a][b]) - hf[a][b], 0.0);
-        d2 += d * d;
-      }
-      const double reach = std::max(hi, hm[b]);
-      keep[b] = d2 < s2 * reach * reach;
+      const double e0 = std::abs(x0 - c0[b]) - f0[b], e1 = std::abs(x1 - c1[b]) - f1[b];
+      const double e2 = std::abs(x2 - c2[b]) - f2[b];
+      const double g0 = e0 > 0.0 ? e0 : 0.0, g1 = D >= 2 && e1 > 0.0 ? e1 : 0.0, g2 = D >= 3 && e2 > 0.0 ? e2 : 0.0;
+      const double hb = hm[b], reach = hi > hb ? hi : hb;
+      keep[b] = s2 * reach * reach - (g0 * g0 + g1 * g1 + g2 * g2);
     }
     std::size_t cnt = 0;
     for (std::size_t b = 0; b < nb; ++b) {
-      if (!keep[b]) continue;
+      if (!(keep[b] > 0.0)) continue;
       const TreeNode<D>& nd = nodes_[cand[b]];
       for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
         const Vec<D> dx = xi - xs_[kk];

@@ -8,6 +8,15 @@
 
 namespace isph {
 
+// rint(x) for |x| < 2^51 in the default rounding mode, in arithmetic the vectoriser can use
+// (the portable build's SSE2 has no vector rint, and one rint in a pair loop keeps the whole
+// loop scalar): adding and taking away 1.5 * 2^52 rounds x to the nearest integer, ties to
+// even, exactly as rint does (the sum's ulp is 1, and the difference is exact).
+inline double nearest_integer(double x) noexcept {
+  constexpr double big = 6755399441055744.0;  // 1.5 * 2^52
+  return (x + big) - big;
+}
+
 template <int D> struct Periodicity {
   Vec<D> length = Vec<D>::Zero();      // box length per axis, 0 on open axes
   Vec<D> inv_length = Vec<D>::Zero();  // 1/length, 0 on open axes (so wrap() is branch-free)
@@ -25,10 +34,11 @@ template <int D> struct Periodicity {
   }
 
   // The minimum image of a separation: dx - L nearbyint(dx / L) per axis (identity on open
-  // axes). std::rint gives the same value as nearbyint and, unlike it, is inlined by GCC.
+  // axes), nearbyint as nearest_integer (the same value for any separation within 2^51 box
+  // lengths).
   Vec<D> wrap(const Vec<D>& dx) const noexcept {
     Vec<D> r;
-    for (int k = 0; k < D; ++k) r[k] = dx[k] - length[k] * std::rint(dx[k] * inv_length[k]);
+    for (int k = 0; k < D; ++k) r[k] = dx[k] - length[k] * nearest_integer(dx[k] * inv_length[k]);
     return r;
   }
 
