@@ -142,8 +142,11 @@ void gravity_direct_at(const std::vector<Vec<D>>& x, const std::vector<double>& 
 // 32 particles): a node becomes a multipole for the whole bucket when the bucket's box is
 // farther than its opening radius from its centre of mass and no pair between bucket and node
 // is within a kernel support (so the multipole sees only unsoftened pairs); otherwise its
-// leaves are summed pair by pair with softening. Every particle's sum is gathered by one
-// thread in the fixed walk order: bitwise the same for any thread count. Only the particles
+// leaves are summed pair by pair. The cells and the leaves' particles are gathered into
+// arrays per bucket: each target sums the multipoles, then Newton's law over every leaf
+// particle (vectorised loops), then corrects the pairs within a kernel support to the
+// softened law (pair_gravity minus Newton). Every particle's sum is gathered by one thread
+// in the fixed walk order: bitwise the same for any thread count. Only the particles
 // in `rows` are summed (individual time steps: the active ones; a bucket without one is not
 // walked); the others keep their a and phi.
 template <int D, class K>

@@ -167,15 +167,14 @@ class BucketSearch {
     const Vec<D> xi = xs_[k];
     const double hi = hs_[k];
     const std::size_t nb = cand.size();
-    double xa[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < D; ++a) xa[a] = xi[a];
-    const double* c[3] = {boxes.c[0].data(), boxes.c[D > 1 ? 1 : 0].data(), boxes.c[D > 2 ? 2 : 0].data()};
-    const double* hf[3] = {boxes.half[0].data(), boxes.half[D > 1 ? 1 : 0].data(), boxes.half[D > 2 ? 2 : 0].data()};
+    constexpr int a1 = D > 1 ? 1 : 0, a2 = D > 2 ? 2 : 0;  // axes past D: read, then masked
+    const double *c0 = boxes.c[0].data(), *c1 = boxes.c[a1].data(), *c2 = boxes.c[a2].data();
+    const double *f0 = boxes.half[0].data(), *f1 = boxes.half[a1].data(), *f2 = boxes.half[a2].data();
+    const double x0 = xi[0], x1 = xi[a1], x2 = xi[a2];
     const double* hm = boxes.h_max.data();
     double* keep = boxes.keep.data();
     const double s2 = s2_;
-    const double *c0 = c[0], *c1 = c[1], *c2 = c[2], *f0 = hf[0], *f1 = hf[1], *f2 = hf[2];
-    const double x0 = xa[0], x1 = xa[1], x2 = xa[2];
+    // The selects need -fno-trapping-math (CMakeLists.txt) to vectorise.
 #pragma omp simd
     for (std::size_t b = 0; b < nb; ++b) {
       const double e0 = std::abs(x0 - c0[b]) - f0[b], e1 = std::abs(x1 - c1[b]) - f1[b];
