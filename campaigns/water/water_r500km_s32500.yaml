@@ -22,17 +22,9 @@ matrix:
   gravity.every: [8]
   materials.basalt.eos.tension: [false]
   materials.ice.eos.tension: [false]
-# Left out for now: the two slower speeds (at 62.5 km, water_r500km_s62500.yaml, every such
-# job with γ = 0.1 keeps at least 96.7 % of its water; with γ = 0.5 1.5 v_esc head-on loses
-# 12 %) and the mass ratio 0.5 at 2 v_esc. A job here costs
-# 10-16 minutes on one thread (765-1 852 long steps of 8 SPH steps to 6 000 s) with 2 jobs
-# on the 2 cores: the 12 jobs that ran took 2.4 CPU-hours, the whole grid ~7. Deleting an
-# `exclude` line adds its jobs; the jobs already run keep their ids (a job's id is its
-# scene's hash).
-exclude:
-  - {impact.velocity_vesc: 1.0}
-  - {impact.velocity_vesc: 1.5}
-  - {bodies.projectile.shape.path: ../../../results/water-bodies/proj05_w30_r500km_s32500/snapshots/snap_0000.h5,
-     impact.velocity_vesc: 2.0}
+# All 32 jobs ran (2026-12-25): the first 14 with the code before 643feb5, the rest after it
+# (result.json code_version; at 3 081 particles the two agree to 0.0016 in water retained).
+# A job costs 10-30 minutes on one thread with two jobs on the 2 cores (572-1 878 s of wall
+# time a job in result.json, the later ones beside other work).
 run: {jobs: 2, threads_per_job: 1}
 report: {water: true}
