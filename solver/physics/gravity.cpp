@@ -217,7 +217,10 @@ void gravity_tree(const Octree<D>& tree, const GravityMoments<D>& moments, doubl
         const Vec<D> xi = xs[k];
         const double hi = hs[k];
         const double x0 = xi[0], x1 = xi[1], x2 = xi[2];
-        // The multipoles (multipole_gravity's formula, the lanes summing in their own order).
+        // The multipoles: a node of mass M and traceless quadrupole Q = sum m (3 s s^T - |s|^2 I)
+        // seen from d = x - com (G = 1) has phi = -M/r - (d.Q.d)/(2 r^5) and
+        // a = -grad phi = -M d/r^3 + Q d/r^5 - 5/2 (d.Q.d) d/r^7 (Hernquist 1987, ApJS 64,
+        // 715, §2); the lanes sum in their own order.
         double a0 = 0.0, a1 = 0.0, a2 = 0.0, pc = 0.0;
 #pragma omp simd reduction(+ : a0, a1, a2, pc)
         for (std::size_t c = 0; c < nc; ++c) {

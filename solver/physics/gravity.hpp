@@ -110,21 +110,6 @@ template <class K> inline SoftGravity pair_gravity(double r, double hi, double h
   return {0.5 * (a.pot + b.pot), 0.5 * (a.f_r + b.f_r)};
 }
 
-// A node of mass M and traceless quadrupole Q = sum m (3 s s^T - |s|^2 I) seen from
-// d = x - com (G = 1): phi = -M/r - (d.Q.d)/(2 r^5),
-// a = -grad phi = -M d/r^3 + Q d/r^5 - 5/2 (d.Q.d) d/r^7 (Hernquist 1987, ApJS 64, 715, §2).
-// Adds to acc and pot.
-template <int D>
-inline void multipole_gravity(const Vec<D>& d, double M, const Mat<D>& Q, Vec<D>& acc, double& pot) noexcept {
-  const double r2 = d.squaredNorm();
-  const double ir2 = 1.0 / r2, ir = std::sqrt(ir2);
-  const double ir3 = ir * ir2, ir5 = ir3 * ir2;
-  const Vec<D> Qd = Q * d;
-  const double dQd = d.dot(Qd);
-  pot -= M * ir + 0.5 * dQd * ir5;
-  acc += ir5 * Qd - (M * ir3 + 2.5 * dQd * ir5 * ir2) * d;
-}
-
 // Direct summation, O(N^2): a[i] and phi[i] for every particle (j in ascending order).
 template <int D, class K>
 void gravity_direct(const std::vector<Vec<D>>& x, const std::vector<double>& m, const std::vector<double>& h,

@@ -107,7 +107,7 @@ class BucketSearch {
       buf.reserve_more(n_cand);
       const std::size_t s0 = buf.size();
       std::size_t cnt;
-      if constexpr (Periodic) cnt = list(k, cand, buf.data() + s0);
+      if constexpr (Periodic) cnt = list_periodic(k, cand, buf.data() + s0);
       else cnt = list_open(k, cand, boxes, buf.data() + s0);
       buf.set_size(s0 + cnt);
       f(index_[k], s0, cnt);
@@ -160,8 +160,8 @@ class BucketSearch {
     }
   }
 
-  // list() without periodic axes: the same blocks kept (box_distance2 against the reach, over
-  // the arrays) and the same pair test, so the same list.
+  // The list without periodic axes: the blocks whose box is within reach (box_distance2, over
+  // the arrays of boxes), then block_pairs; ascending; returns its length.
   std::size_t list_open(std::uint32_t k, const std::vector<std::int32_t>& cand, BlockBoxes& boxes,
                         std::uint32_t* dst) const {
     const Vec<D> xi = xs_[k];
@@ -184,24 +184,32 @@ class BucketSearch {
       keep[b] = s2 * reach * reach - (g0 * g0 + g1 * g1 + g2 * g2);
     }
     std::size_t cnt = 0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (!(keep[b] > 0.0)) continue;
-      const TreeNode<D>& nd = nodes_[cand[b]];
-      for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
-        const Vec<D> dx = xi - xs_[kk];
-        const double rj = std::max(hi, hs_[kk]);
-        dst[cnt] = index_[kk];
-        cnt += (dx.squaredNorm() < s2 * rj * rj) & (kk != k);
-      }
-    }
+    for (std::size_t b = 0; b < nb; ++b)
+      if (keep[b] > 0.0) cnt = block_pairs(k, nodes_[cand[b]], Vec<D>::Zero(), dst, cnt);
     if (!std::is_sorted(dst, dst + cnt)) std::sort(dst, dst + cnt);
     return cnt;
   }
 
+  // The particles of block nd within the support of the particle at tree position k, their
+  // separations taken as (x_k - x_j) - shift, appended to dst from cnt (every candidate is
+  // written, the slot advances only over accepted ones); returns the new count.
+  std::size_t block_pairs(std::uint32_t k, const TreeNode<D>& nd, const Vec<D>& shift, std::uint32_t* dst,
+                          std::size_t cnt) const {
+    const Vec<D> xi = xs_[k];
+    const double hi = hs_[k];
+    for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
+      const Vec<D> dx = (xi - xs_[kk]) - shift;
+      const double rj = std::max(hi, hs_[kk]);
+      dst[cnt] = index_[kk];
+      cnt += (dx.squaredNorm() < s2_ * rj * rj) & (kk != k);
+    }
+    return cnt;
+  }
+
   // The list of the particle at tree position k from the bucket's blocks into dst (room for
-  // the blocks' particles: every candidate is written, the slot advances only over accepted
-  // ones), ascending; returns its length.
-  std::size_t list(std::uint32_t k, const std::vector<std::int32_t>& cand, std::uint32_t* dst) const {
+  // the blocks' particles), with periodic axes (list_open without them); ascending; returns
+  // its length.
+  std::size_t list_periodic(std::uint32_t k, const std::vector<std::int32_t>& cand, std::uint32_t* dst) const {
     const Vec<D> xi = xs_[k];
     const double hi = hs_[k];
     std::size_t cnt = 0;
@@ -209,26 +217,18 @@ class BucketSearch {
       const TreeNode<D>& nd = nodes_[m];
       const Vec<D> half = nd.half();
       Vec<D> dc = xi - nd.centre();
-      Vec<D> shift = Vec<D>::Zero();  // L * (image number) of the block, seen from x_i
-      if constexpr (Periodic) {
-        for (int a = 0; a < D; ++a) shift[a] = per_.length[a] * std::rint(dc[a] * per_.inv_length[a]);
-        dc -= shift;  // = per.wrap(dc)
-      }
+      Vec<D> shift;  // L * (image number) of the block, seen from x_i
+      for (int a = 0; a < D; ++a) shift[a] = per_.length[a] * std::rint(dc[a] * per_.inv_length[a]);
+      dc -= shift;  // = per.wrap(dc)
       const double reach = std::max(hi, nd.h_max);
       if (box_distance2<D>(dc, half) >= s2_ * reach * reach) continue;
       // Every pair within reach has the block's image when reach + half < L/2 on each
       // periodic axis; then (x_i - x_j) - shift is bitwise per.wrap(x_i - x_j), so the
       // lists stay exactly symmetric, without a rint per pair.
       bool one_image = true;
-      if constexpr (Periodic)
-        for (int a = 0; a < D; ++a) one_image &= support_ * reach + half[a] < half_period_[a];
+      for (int a = 0; a < D; ++a) one_image &= support_ * reach + half[a] < half_period_[a];
       if (one_image) {
-        for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
-          const Vec<D> dx = (xi - xs_[kk]) - shift;
-          const double rj = std::max(hi, hs_[kk]);
-          dst[cnt] = index_[kk];
-          cnt += (dx.squaredNorm() < s2_ * rj * rj) & (kk != k);
-        }
+        cnt = block_pairs(k, nd, shift, dst, cnt);
       } else {
         for (std::uint32_t kk = nd.begin; kk < nd.end; ++kk) {
           const Vec<D> dx = per_.wrap(xi - xs_[kk]);
